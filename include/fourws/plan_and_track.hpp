@@ -22,6 +22,7 @@
 ///   tracker->step(in, out);               // send out.commands.delta / .V to the wheels
 /// @endcode
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -49,6 +50,8 @@ struct PlanAndTrackRequest {
   std::uint64_t sim_seed = 0;
   /// Give up tracking after this long (s); 0: twice the reference's duration + 10 s.
   double time_limit = 0.0;
+  /// The tracking run's progress in [0, 1] (tracking::RunOptions::on_progress); may be empty.
+  std::function<void(double)> on_progress{};
 };
 
 enum class PlanAndTrackStatus {

@@ -24,6 +24,7 @@
 #include "fourws/planning/path_planner.hpp"
 #include "fourws/tracking/closed_loop.hpp"
 #include "fourws/tracking/suite_paths.hpp"
+#include "progress_line.hpp"
 #include "track_run.hpp"
 
 namespace fourws::cli {
@@ -231,14 +232,15 @@ int runBench(const BenchArgs& a) {
   for (std::size_t p = 0; p < suite.size(); ++p)
     for (auto k : kinds) cases.push_back({p, k});
 
-  const bool tty = isatty(STDERR_FILENO) != 0;
   std::vector<nlohmann::json> rows(cases.size());
   std::size_t done = 0;
+  ProgressLine bar("bench track", a.json);
   auto progress = [&](std::size_t i) {
     ++done;
-    if (tty)
-      std::cerr << "\r[" << done << "/" << cases.size() << "] " << suite[cases[i].path].name
-                << " " << tracking::trackerName(cases[i].tracker) << "            " << std::flush;
+    std::ostringstream detail;
+    detail << "[" << done << "/" << cases.size() << "] " << suite[cases[i].path].name << " "
+           << tracking::trackerName(cases[i].tracker);
+    bar.update(static_cast<double>(done) / static_cast<double>(cases.size()), detail.str());
   };
   const int jobs = std::min<int>(a.jobs, static_cast<int>(cases.size()));
   if (jobs <= 1) {
@@ -321,7 +323,7 @@ int runBench(const BenchArgs& a) {
     }
     if (child_failed) std::cerr << "fourws bench track: a worker process failed\n";
   }
-  if (tty) std::cerr << "\r" << std::string(60, ' ') << "\r" << std::flush;
+  bar.clear();
   std::vector<nlohmann::json> got;
   for (const auto& r : rows)
     if (!r.is_null()) got.push_back(r);

@@ -18,6 +18,7 @@
 #include "fourws/maps/scenarios.hpp"
 #include "fourws/plan_and_track.hpp"
 #include "fourws/saturation.hpp"
+#include "progress_line.hpp"
 #include "run_folder.hpp"
 #include "track_run.hpp"
 
@@ -95,7 +96,10 @@ int runDemo(const DemoArgs& a) {
   rq.planning.seed = a.seed;
   rq.tracker = tracking::trackerKindFromName(a.tracker);
   rq.sim_seed = a.seed;
+  ProgressLine bar("demo: tracking", a.quiet);
+  rq.on_progress = [&bar](double f) { bar.update(f); };
   const PlanAndTrackResult r = pt.run(rq);
+  bar.clear();
 
   const fs::path dir(a.out);
   std::error_code ec;

@@ -14,6 +14,7 @@
 #include "fourws/tracking/closed_loop.hpp"
 #include "fourws/tracking/recorded_path.hpp"
 #include "fourws/tracking/reference_trajectory.hpp"
+#include "progress_line.hpp"
 #include "run_folder.hpp"
 #include "track_run.hpp"
 
@@ -26,7 +27,7 @@ struct ReplayArgs {
   std::optional<double> dt, resample, resample_dt;
   double max_step = 1.0, speed_margin = 0.1;
   std::uint64_t seed = 0;
-  bool repair = false, ignore_extra_columns = false;
+  bool repair = false, strict_columns = false;
   bool json = false, quiet = false, no_plot = false;
 };
 
@@ -65,7 +66,7 @@ int runReplay(const ReplayArgs& a) {
     throw std::invalid_argument(std::string("--speed-margin: ") + e.what());
   }
   popt.repair = a.repair;
-  popt.allow_extra_columns = a.ignore_extra_columns;
+  popt.allow_extra_columns = !a.strict_columns;  // cli-and-formats.md: columns may be added
   popt.max_step = a.max_step;
   popt.max_yaw_step = parseAngle(a.max_yaw_step, "--max-yaw-step");
   if (!(popt.max_yaw_step > 0.0)) throw std::invalid_argument("--max-yaw-step: must be > 0");
@@ -108,7 +109,10 @@ int runReplay(const ReplayArgs& a) {
   tracking::RunOptions opt;
   opt.actuators = act;
   opt.seed = a.seed;
+  ProgressLine bar("replay", a.quiet || a.json);
+  opt.on_progress = [&bar](double f) { bar.update(f); };
   const tracking::TrackingRun run = tracking::runTracking(*tracker, *ref, config, opt);
+  bar.clear();
 
   nlohmann::json summary = limitsJson(config);
   summary["command"] = "replay";
@@ -208,8 +212,9 @@ void addReplayCommand(CLI::App& app, int& exit_code) {
   sub->add_option("--seed", a->seed, "seed of the actuator noise")->capture_default_str();
   sub->add_flag("--repair", a->repair,
                 "fix the repairable problems (docs/replay.md), count and report each");
-  sub->add_flag("--ignore-extra-columns", a->ignore_extra_columns,
-                "ignore columns other than x, y, yaw, t (with a warning) instead of failing");
+  sub->add_flag("--strict-columns", a->strict_columns,
+                "columns other than x, y, yaw, t are an error (default: ignored, with a "
+                "warning, so a trajectory.csv of an earlier run replays as it is)");
   sub->add_option("--max-step", a->max_step,
                   "untimed path: longest step between rows, m (longer is a glitch)")
       ->capture_default_str();

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <map>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -18,87 +18,28 @@
 #include "commands.hpp"
 #include "fourws/angles.hpp"
 #include "fourws/tracking/closed_loop.hpp"
+#include "fourws/tracking/recorded_path.hpp"
 #include "fourws/tracking/reference_trajectory.hpp"
+#include "progress_line.hpp"
 #include "run_folder.hpp"
 #include "track_run.hpp"
 
 namespace fourws::cli {
 
+tracking::RecordedPath readTrackPath(const std::string& file,
+                                     const tracking::TrackerConfig& config, bool strict_columns) {
+  tracking::RecordedPathOptions o = tracking::RecordedPathOptions::forRobot(config);
+  o.allow_extra_columns = !strict_columns;
+  // A planned or hand-written path may be sparse: any step can be driven given time.
+  o.max_step = std::numeric_limits<double>::infinity();
+  o.max_yaw_step = std::numeric_limits<double>::infinity();
+  return tracking::readRecordedPath(file, o);
+}
+
 void keepFreedMemory() {
   mallopt(M_TRIM_THRESHOLD, 256 << 20);
   mallopt(M_MMAP_THRESHOLD, 256 << 20);
   mallopt(M_TOP_PAD, 64 << 20);
-}
-
-namespace {
-
-std::vector<std::string> splitCsv(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cell;
-  std::istringstream is(line);
-  while (std::getline(is, cell, ',')) {
-    const auto a = cell.find_first_not_of(" \t\r");
-    const auto b = cell.find_last_not_of(" \t\r");
-    out.push_back(a == std::string::npos ? std::string() : cell.substr(a, b - a + 1));
-  }
-  if (!line.empty() && line.back() == ',') out.emplace_back();
-  return out;
-}
-
-[[noreturn]] void fail(const std::string& file, long line, const std::string& what) {
-  std::ostringstream os;
-  os << file << ":" << line << ": " << what;
-  throw std::invalid_argument(os.str());
-}
-
-}  // namespace
-
-PathFile readPathCsv(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw std::invalid_argument(file + ": cannot open the path file");
-  std::string line;
-  long n = 0;
-  std::map<std::string, std::size_t> col;
-  while (std::getline(in, line)) {  // the header: the first non-empty line
-    ++n;
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    const auto names = splitCsv(line);
-    for (std::size_t k = 0; k < names.size(); ++k) {
-      if (col.count(names[k])) fail(file, n, "column '" + names[k] + "' appears twice");
-      col[names[k]] = k;
-    }
-    break;
-  }
-  if (col.empty()) throw std::invalid_argument(file + ": empty, expected a header line x,y,yaw");
-  for (const char* need : {"x", "y", "yaw"})
-    if (!col.count(need))
-      fail(file, n, std::string("the header has no column '") + need + "' (need x,y,yaw)");
-  const bool timed = col.count("t") > 0;
-  PathFile p;
-  while (std::getline(in, line)) {
-    ++n;
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    const auto cells = splitCsv(line);
-    auto field = [&](const std::string& name) {
-      const std::size_t k = col.at(name);
-      if (k >= cells.size()) fail(file, n, "field '" + name + "' is missing");
-      const std::string& text = cells[k];
-      char* end = nullptr;
-      const double v = std::strtod(text.c_str(), &end);
-      if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v))
-        fail(file, n, "field '" + name + "': '" + text + "' is not a finite number");
-      return v;
-    };
-    p.poses.push_back({field("x"), field("y"), field("yaw")});
-    if (timed) {
-      const double t = field("t");
-      if (!p.times.empty() && !(t > p.times.back()))
-        fail(file, n, "field 't': times must increase");
-      p.times.push_back(t);
-    }
-  }
-  if (p.poses.size() < 2) throw std::invalid_argument(file + ": a path needs at least two poses");
-  return p;
 }
 
 nlohmann::json metricsJson(const tracking::RunMetrics& m) {
@@ -150,7 +91,7 @@ struct TrackArgs {
   std::string path, tracker = "ipopt", actuators = "default", out, start, robot;
   std::uint64_t seed = 0;
   std::optional<double> dt;  // default: the robot's tracker.dt (0.02 s for the paper robot)
-  bool json = false, quiet = false, no_plot = false;
+  bool json = false, quiet = false, no_plot = false, strict_columns = false;
 };
 
 int runTrack(const TrackArgs& a) {
@@ -164,7 +105,9 @@ int runTrack(const TrackArgs& a) {
     throw std::invalid_argument(std::string("--dt: ") + e.what());
   }
   const tracking::TrackerKind kind = tracking::trackerKindFromName(a.tracker);
-  const PathFile path = readPathCsv(a.path);
+  const tracking::RecordedPath path = readTrackPath(a.path, config, a.strict_columns);
+  if (!a.quiet)
+    for (const auto& w : path.warnings) std::cerr << "fourws track: warning: " << w << "\n";
   const sim::ActuatorModel act = actuatorPreset(a.actuators, robot);
   tracking::RunOptions opt;
   opt.actuators = act;
@@ -172,14 +115,18 @@ int runTrack(const TrackArgs& a) {
   if (!a.start.empty()) opt.start = parsePose(a.start, "--start");
   std::optional<tracking::ReferenceTrajectory> ref;
   try {
-    ref = path.times.empty()
-              ? tracking::ReferenceTrajectory::fromPath(path.poses, config)
-              : tracking::ReferenceTrajectory::fromTimedPath(path.poses, path.times, config);
+    std::vector<double> times = path.times;  // followed from its first row (as replay)
+    for (double& t : times) t -= path.times.empty() ? 0.0 : path.times.front();
+    ref = times.empty() ? tracking::ReferenceTrajectory::fromPath(path.poses, config)
+                        : tracking::ReferenceTrajectory::fromTimedPath(path.poses, times, config);
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(a.path + ": " + e.what());
   }
   auto tracker = tracking::makeTracker(kind, config, *ref);
+  ProgressLine bar("track", a.quiet || a.json);
+  opt.on_progress = [&bar](double f) { bar.update(f); };
   const tracking::TrackingRun run = tracking::runTracking(*tracker, *ref, config, opt);
+  bar.clear();
 
   const std::filesystem::path dir(a.out);
   nlohmann::json summary = limitsJson(config);
@@ -249,8 +196,10 @@ void addTrackCommand(CLI::App& app, int& exit_code) {
   sub->add_option("--robot", a->robot, kRobotHelp);
   sub->add_option("--start", a->start, "start pose x,y,yaw (default: the path's first pose)");
   sub->add_option("--out", a->out, "run folder")->required();
+  sub->add_flag("--strict-columns", a->strict_columns,
+                "columns other than x, y, yaw, t are an error (default: ignored, with a warning)");
   sub->add_flag("--json", a->json, "print summary.json on stdout");
-  sub->add_flag("--quiet", a->quiet, "no summary on stdout");
+  sub->add_flag("--quiet", a->quiet, "no summary or warnings on stdout/stderr");
   sub->add_flag("--no-plot", a->no_plot, "skip run.png");
   sub->callback([a, &exit_code]() { exit_code = runTrack(*a); });
 }

@@ -1,6 +1,6 @@
 #pragma once
 // Shared by `fourws track` and `fourws bench track` (implemented in track_command.cpp): the
-// path CSV reader, the run folder writer and the JSON of metrics and limits.
+// path reader, the run folder writer and the JSON of metrics and limits.
 
 #include <string>
 #include <vector>
@@ -9,19 +9,18 @@
 
 #include "fourws/pose.hpp"
 #include "fourws/tracking/closed_loop.hpp"
+#include "fourws/tracking/recorded_path.hpp"
 #include "fourws/tracking/tracker_config.hpp"
 
 namespace fourws::cli {
 
-struct PathFile {
-  std::vector<Pose2> poses;
-  std::vector<double> times;  ///< empty without a `t` column
-};
-
-/// Reads a path CSV (cli-and-formats.md): a header naming at least x, y, yaw (any order, an
-/// optional t, other columns ignored), one pose a row. @throws std::invalid_argument
-/// "FILE:LINE: ..." naming the field.
-PathFile readPathCsv(const std::string& file);
+/// Reads the path CSV of `fourws track` with the strict recorded-path reader (docs/replay.md):
+/// no repairs; timed rows checked against the robot's speed and yaw-rate limits (+10 %);
+/// untimed rows may be any distance apart (planned paths and hand-written waypoints);
+/// columns besides x, y, yaw, t ignored with a warning unless `strict_columns`.
+/// @throws std::invalid_argument "FILE:LINE: field 'NAME' ..." as readRecordedPath.
+tracking::RecordedPath readTrackPath(const std::string& file,
+                                     const tracking::TrackerConfig& config, bool strict_columns);
 
 /// The metrics as JSON (SI units, the names of RunMetrics).
 nlohmann::json metricsJson(const tracking::RunMetrics& m);

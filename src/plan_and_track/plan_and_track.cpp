@@ -67,6 +67,7 @@ PlanAndTrackResult PlanAndTrack::run(const PlanAndTrackRequest& request) const {
   opt.actuators = request.actuators.value_or(robot_.actuators);
   opt.seed = request.sim_seed;
   opt.time_limit = request.time_limit;
+  opt.on_progress = request.on_progress;
   result.run = tracking::runTracking(*trk, *result.reference, robot_.tracker, opt);
   if (result.run.metrics.finished) {
     result.status = PlanAndTrackStatus::Ok;

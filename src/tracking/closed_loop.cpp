@@ -69,6 +69,8 @@ TrackingRun runTracking(Tracker& tracker, const ReferenceTrajectory& reference,
     sim.step(s.output.commands, dt);
     s.slip = sim.state().slip_residual;
     run.samples.push_back(s);
+    if (options.on_progress)
+      options.on_progress(std::min(0.999, t / std::max(reference.duration(), dt)));
     if (!finished && s.result == TrackerResult::Finished) {
       finished = true;
       completion = run.samples.size() - 1;
@@ -83,6 +85,7 @@ TrackingRun runTracking(Tracker& tracker, const ReferenceTrajectory& reference,
     }
   }
   if (!finished) completion = run.samples.empty() ? 0 : run.samples.size() - 1;
+  if (options.on_progress) options.on_progress(1.0);
   const Pose2& end = reference.nodes().back();
   const Pose2& fin = sim.state().pose;
   run.metrics = computeMetrics(run.samples, completion, finished, reference, tracker.stats(),

@@ -192,8 +192,7 @@ RecordedPath parseRecordedPath(const std::string& text, const std::string& sourc
               fail.line(line_no, where.str() + ": " + cellText(name) + " appears twice");
           if (!options.allow_extra_columns)
             fail.line(line_no, where.str() + ": unknown column " + cellText(name) +
-                                   " (the columns are x, y, yaw and optionally t; "
-                                   "--ignore-extra-columns ignores others)");
+                                   " (the columns are x, y, yaw and optionally t)");
           out.warnings.push_back(fail.at(line_no, where.str() + ": column " + cellText(name) +
                                                       " ignored"));
           continue;

@@ -1,6 +1,7 @@
 add_executable(fourws_cli_tests
   test_maneuver_jsonl.cpp
   test_cli_parse.cpp
+  test_progress_line.cpp
 )
 target_link_libraries(fourws_cli_tests PRIVATE fourws_cli GTest::gtest_main fourws_warnings)
 gtest_discover_tests(fourws_cli_tests DISCOVERY_TIMEOUT 60)

@@ -3,6 +3,7 @@
 /// A tracker driving the simulated robot along a reference, and the metrics of the run.
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -23,6 +24,10 @@ struct RunOptions {
   double time_limit = 0.0;
   /// After Finished, keep sending the stop command until the wheels stand (at most this, s).
   double stop_time = 2.0;
+  /// Called after every control step with the run's progress in [0, 1]: the simulated time
+  /// over the reference's duration, held below 1 until the run ends, then 1 once. For a
+  /// progress display; it must not throw. Empty: not called.
+  std::function<void(double)> on_progress{};
 };
 
 /// One control step of a run.
