@@ -3,6 +3,7 @@
 add_library(fourws_cli STATIC
   cli_parse.cpp
   run_folder.cpp
+  progress_line.cpp
   maneuver_jsonl.cpp
   maneuver_command.cpp
   demo_command.cpp
@@ -14,6 +15,8 @@ add_library(fourws_cli STATIC
   track_command.cpp
   bench_track_command.cpp
   replay_command.cpp
+  soak.cpp
+  bench_soak_command.cpp
 )
 # Commands find scripts/*.py (plots, figures) and robots/, maps/ in the source tree, and run
 # them with Debian's python3 (matplotlib).

@@ -31,4 +31,7 @@ void addTrackingCommands(CLI::App& app, CLI::App& bench, int& exit_code);  // bo
 // `replay`: a recorded path in, wheel commands and predicted motion out (docs/replay.md).
 void addReplayCommand(CLI::App& app, int& exit_code);
 
+// `bench soak`: a tracker stepped 10^6 times against random references and states (soak.hpp).
+void addBenchSoakCommand(CLI::App& bench, int& exit_code);
+
 }  // namespace fourws::cli

@@ -23,7 +23,9 @@ gtest_discover_tests(fourws_tracking_planned_tests DISCOVERY_TIMEOUT 60)
 
 # `fourws track` through the CLI library (the path CSV reader and the run folder).
 if(TARGET fourws_cli)
-  add_executable(fourws_track_cli_tests test_track_cli.cpp)
+  add_executable(fourws_track_cli_tests test_track_cli.cpp test_soak.cpp)
+  target_compile_definitions(fourws_track_cli_tests PRIVATE
+    FOURWS_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/robots")
   target_link_libraries(fourws_track_cli_tests PRIVATE fourws_cli GTest::gtest_main
     fourws_warnings)
   gtest_discover_tests(fourws_track_cli_tests DISCOVERY_TIMEOUT 60)

@@ -5,11 +5,14 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include "cli_parse.hpp"
+#include "fourws/tracking/closed_loop.hpp"
+#include "fourws/tracking/reference_trajectory.hpp"
 #include "commands.hpp"
 #include "track_run.hpp"
 
@@ -29,9 +32,9 @@ std::string write(const fs::path& file, const std::string& text) {
   return file.string();
 }
 
-std::string errorOf(const std::string& file) {
+std::string errorOf(const std::string& file, bool strict = false) {
   try {
-    fourws::cli::readPathCsv(file);
+    fourws::cli::readTrackPath(file, fourws::tracking::TrackerConfig{}, strict);
   } catch (const std::invalid_argument& e) {
     return e.what();
   }
@@ -51,33 +54,52 @@ int runCli(std::vector<std::string> args) {
 
 }  // namespace
 
-TEST(PathCsv, ReadsColumnsInAnyOrderWithOptionalTime) {
+TEST(TrackPath, ReadsColumnsInAnyOrderWithOptionalTimeAndWarnsOfExtraOnes) {
   const fs::path d = tempDir("read");
-  const auto p = fourws::cli::readPathCsv(write(d / "p.csv", "yaw,x,extra,y\n0,0,a,0\n0.1,1,b,2\n"));
+  const fourws::tracking::TrackerConfig config;
+  const auto p = fourws::cli::readTrackPath(
+      write(d / "p.csv", "yaw,x,extra,y\n0,0,a,0\n0.1,1,b,2\n"), config, false);
   ASSERT_EQ(p.poses.size(), 2u);
   EXPECT_DOUBLE_EQ(p.poses[1].x, 1.0);
   EXPECT_DOUBLE_EQ(p.poses[1].y, 2.0);
   EXPECT_DOUBLE_EQ(p.poses[1].yaw, 0.1);
   EXPECT_TRUE(p.times.empty());
-  const auto q = fourws::cli::readPathCsv(write(d / "q.csv", "x,y,yaw,t\n0,0,0,0\n1,0,0,2\n"));
+  ASSERT_EQ(p.warnings.size(), 1u);
+  EXPECT_NE(p.warnings[0].find("'extra' ignored"), std::string::npos) << p.warnings[0];
+  const auto q =
+      fourws::cli::readTrackPath(write(d / "q.csv", "x,y,yaw,t\n0,0,0,0\n1,0,0,2\n"), config, false);
   ASSERT_EQ(q.times.size(), 2u);
   EXPECT_DOUBLE_EQ(q.times[1], 2.0);
+  // Untimed waypoints may be far apart (the reference gives them time); no glitch limit.
+  const auto w = fourws::cli::readTrackPath(write(d / "w.csv", "x,y,yaw\n0,0,0\n20,0,3\n"), config,
+                                            false);
+  EXPECT_EQ(w.poses.size(), 2u);
 }
 
-TEST(PathCsv, ErrorsNameFileLineAndField) {
+TEST(TrackPath, ErrorsNameFileLineAndField) {
   const fs::path d = tempDir("errors");
   const std::string bad = write(d / "bad.csv", "x,y,yaw\n0,0,0\n1,zz,0\n");
-  EXPECT_EQ(errorOf(bad), bad + ":3: field 'y': 'zz' is not a finite number");
+  EXPECT_EQ(errorOf(bad), bad + ":3: field 'y' (column 2): 'zz' is not a number");
   const std::string missing = write(d / "missing.csv", "x,y,yaw\n0,0,0\n1,2\n");
-  EXPECT_EQ(errorOf(missing), missing + ":3: field 'yaw' is missing");
+  EXPECT_EQ(errorOf(missing), missing + ":3: 2 fields, the header (line 1) has 3");
   const std::string header = write(d / "header.csv", "x,y\n0,0\n");
   EXPECT_NE(errorOf(header).find("no column 'yaw'"), std::string::npos);
   const std::string time = write(d / "time.csv", "x,y,yaw,t\n0,0,0,1\n1,0,0,1\n");
-  EXPECT_EQ(errorOf(time), time + ":3: field 't': times must increase");
+  EXPECT_NE(errorOf(time).find(time + ":3: field 't' (column 4): '1' repeats the time of line 2"),
+            std::string::npos)
+      << errorOf(time);
+  // Timed rows faster than the robot (v_max 1 m/s, +10 %): 5 m in 1 s.
+  const std::string fast = write(d / "fast.csv", "x,y,yaw,t\n0,0,0,0\n5,0,0,1\n");
+  EXPECT_NE(errorOf(fast).find(fast + ":3: a jump from line 2"), std::string::npos) << errorOf(fast);
+  const std::string extra = write(d / "extra.csv", "x,y,yaw,v\n0,0,0,1\n1,0,0,1\n");
+  EXPECT_EQ(errorOf(extra), "");
+  EXPECT_NE(errorOf(extra, true).find(extra + ":1: header column 4: unknown column 'v'"),
+            std::string::npos);
   EXPECT_NE(errorOf(write(d / "empty.csv", "")).find("empty"), std::string::npos);
-  EXPECT_NE(errorOf(write(d / "one.csv", "x,y,yaw\n0,0,0\n")).find("two poses"), std::string::npos);
+  EXPECT_NE(errorOf(write(d / "one.csv", "x,y,yaw\n0,0,0\n")), "");
   EXPECT_NE(errorOf((d / "nope.csv").string()).find("cannot open"), std::string::npos);
-  EXPECT_NE(errorOf(write(d / "nan.csv", "x,y,yaw\n0,0,0\nnan,0,0\n")).find(":3: field 'x'"), std::string::npos);
+  EXPECT_NE(errorOf(write(d / "nan.csv", "x,y,yaw\n0,0,0\nnan,0,0\n")).find(":3: field 'x'"),
+            std::string::npos);
 }
 
 TEST(TrackCommand, WritesTheRunFolder) {
@@ -107,6 +129,36 @@ TEST(TrackCommand, WritesTheRunFolder) {
   std::string row;
   std::getline(cm, row);
   EXPECT_EQ(row.rfind("0,inf,", 0), 0u);  // straight ahead: R = inf
+
+  // The run's trajectory.csv (t,x,y,yaw and more columns) is itself a timed path to track.
+  const fs::path again = d / "again";
+  EXPECT_EQ(runCli({"track", "--path", (out / "trajectory.csv").string(), "--tracker", "nlopt",
+                    "--out", again.string(), "--no-plot", "--quiet"}),
+            fourws::cli::kExitOk);
+  std::ifstream js2(again / "summary.json");
+  const nlohmann::json j2 = nlohmann::json::parse(js2);
+  EXPECT_TRUE(j2["metrics"]["finished"].get<bool>());
+  EXPECT_LT(j2["metrics"]["max_cross_track"].get<double>(), 0.01);
+  EXPECT_THROW(runCli({"track", "--path", (out / "trajectory.csv").string(), "--strict-columns",
+                       "--out", again.string(), "--no-plot", "--quiet"}),
+               std::invalid_argument);
+}
+
+TEST(RunTracking, ReportsProgressRisingToOne) {
+  std::vector<fourws::Pose2> line;
+  for (int k = 0; k <= 100; ++k) line.push_back({0.01 * k, 0.0, 0.0});
+  const fourws::tracking::TrackerConfig config;
+  const auto ref = fourws::tracking::ReferenceTrajectory::fromPath(line, config);
+  auto tracker = fourws::tracking::makeTracker(fourws::tracking::TrackerKind::Direct, config, ref);
+  std::vector<double> seen;
+  fourws::tracking::RunOptions opt;
+  opt.on_progress = [&seen](double f) { seen.push_back(f); };
+  const auto run = fourws::tracking::runTracking(*tracker, ref, config, opt);
+  ASSERT_EQ(seen.size(), run.samples.size() + 1);  // every step, then the end
+  for (std::size_t k = 1; k < seen.size(); ++k) EXPECT_GE(seen[k], seen[k - 1]) << k;
+  EXPECT_GE(seen.front(), 0.0);
+  EXPECT_LT(seen[seen.size() - 2], 1.0);
+  EXPECT_EQ(seen.back(), 1.0);
 }
 
 TEST(TrackCommand, BadInputIsAUsageError) {

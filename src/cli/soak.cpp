@@ -1,0 +1,213 @@
+#include "soak.hpp"
+
+#include <malloc.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "fourws/angles.hpp"
+#include "fourws/sim/random.hpp"
+#include "fourws/sim/simulator.hpp"
+#include "fourws/tracking/command_limits.hpp"
+#include "fourws/tracking/reference_trajectory.hpp"
+#include "fourws/tracking/suite_paths.hpp"
+
+namespace fourws::cli {
+namespace {
+
+long long heapInUse() { return static_cast<long long>(mallinfo2().uordblks); }
+
+long residentKb() {
+  long pages_total = 0, pages_resident = 0;
+  std::FILE* f = std::fopen("/proc/self/statm", "r");
+  if (!f) return -1;
+  const int n = std::fscanf(f, "%ld %ld", &pages_total, &pages_resident);
+  std::fclose(f);
+  return n == 2 ? pages_resident * 4 : -1;  // 4 KiB pages
+}
+
+bool finiteCommand(const WheelCommands& c) {
+  for (std::size_t i = 0; i < kWheels; ++i)
+    if (!std::isfinite(c.delta[i]) || !std::isfinite(c.V[i])) return false;
+  return true;
+}
+
+void checkOptions(const SoakOptions& o) {
+  auto nonNegative = [](double v, const char* name) {
+    if (!(v >= 0.0) || !std::isfinite(v)) {
+      std::ostringstream os;
+      os << name << " = " << v << ": must be finite and >= 0";
+      throw std::invalid_argument(os.str());
+    }
+  };
+  if (o.steps < 1) throw std::invalid_argument("steps = " + std::to_string(o.steps) + ": must be >= 1");
+  if (o.episode_steps_max < 1)
+    throw std::invalid_argument("episode_steps_max = " + std::to_string(o.episode_steps_max) +
+                                ": must be >= 1");
+  nonNegative(o.start_offset, "start_offset");
+  nonNegative(o.start_yaw, "start_yaw");
+  nonNegative(o.jump_sigma, "jump_sigma");
+  nonNegative(o.jump_yaw_sigma, "jump_yaw_sigma");
+  nonNegative(o.pose_noise, "pose_noise");
+  nonNegative(o.twist_noise, "twist_noise");
+  for (const auto& [v, name] : {std::pair{o.jump_probability, "jump_probability"},
+                                std::pair{o.nan_probability, "nan_probability"}})
+    if (!(v >= 0.0 && v <= 1.0)) {
+      std::ostringstream os;
+      os << name << " = " << v << ": must be in [0, 1]";
+      throw std::invalid_argument(os.str());
+    }
+  if (o.warmup_episodes < 0) throw std::invalid_argument("warmup_episodes: must be >= 0");
+  o.robot.validate();
+}
+
+// One episode of the soak (SoakOptions): adds its steps and findings to `res`.
+void runEpisode(const SoakOptions& o, sim::Random& rng, SoakResult& res) {
+  const tracking::TrackerConfig& config = o.robot.tracker;
+  const double dt = config.dt;
+  const std::uint64_t episode_seed = rng.nextU64();
+  // The reference: one of the analytic suite (its random path seeded per episode).
+  std::vector<tracking::SuitePath> suite = tracking::analyticSuite(episode_seed, 1);
+  const std::size_t pick = static_cast<std::size_t>(rng.nextU64() % suite.size());
+  const tracking::ReferenceTrajectory ref =
+      tracking::ReferenceTrajectory::fromPath(suite[pick].poses, config);
+  suite.clear();
+
+  Pose2 start = ref.nodes().front();
+  start.x += o.start_offset * rng.normal();
+  start.y += o.start_offset * rng.normal();
+  start.yaw = wrapToPi(start.yaw + o.start_yaw * rng.normal());
+  PerWheel<double> start_delta{};
+  for (auto& d : start_delta)
+    d = o.robot.actuators.steer_range_min +
+        rng.uniform() * (o.robot.actuators.steer_range_max - o.robot.actuators.steer_range_min);
+  sim::SimulatorOptions so;
+  so.seed = episode_seed;
+  sim::Simulator sim(config.geometry, o.robot.actuators, so, start, start_delta);
+  auto tracker = tracking::makeTracker(o.tracker, config, ref);
+
+  const long limit_steps = std::min<long>(
+      o.episode_steps_max, static_cast<long>((2.0 * ref.duration() + 10.0) / dt) + 1);
+  PerWheel<double> prev_delta = start_delta, prev_V{};
+  double off_x = 0.0, off_y = 0.0, off_yaw = 0.0;
+  bool finished = false;
+  long stop_steps = 0;
+  for (long k = 0; k < limit_steps && res.steps < o.steps; ++k) {
+    const sim::SimState& st = sim.state();
+    if (rng.uniform() < o.jump_probability) {
+      off_x += o.jump_sigma * rng.normal();
+      off_y += o.jump_sigma * rng.normal();
+      off_yaw += o.jump_yaw_sigma * rng.normal();
+    } else {
+      off_x *= 0.99;
+      off_y *= 0.99;
+      off_yaw *= 0.99;
+    }
+    tracking::TrackerInput in;
+    in.t = static_cast<double>(k) * dt;
+    in.pose = {st.pose.x + off_x + o.pose_noise * rng.normal(),
+               st.pose.y + off_y + o.pose_noise * rng.normal(),
+               wrapToPi(st.pose.yaw + off_yaw + o.pose_noise * rng.normal())};
+    in.twist = {st.twist.vx + o.twist_noise * rng.normal(),
+                st.twist.vy + o.twist_noise * rng.normal(),
+                st.twist.omega + o.twist_noise * rng.normal()};
+    for (std::size_t i = 0; i < kWheels; ++i) {
+      in.delta[i] = st.wheels[i].delta;
+      in.delta_rate[i] = st.wheels[i].delta_rate;
+      in.V[i] = st.wheels[i].V;
+    }
+    const bool nan_input = rng.uniform() < o.nan_probability;
+    if (nan_input) {
+      ++res.nan_inputs;
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      switch (rng.nextU64() % 4) {
+        case 0: in.pose.x = nan; break;
+        case 1: in.pose.yaw = nan; break;
+        case 2: in.twist.omega = nan; break;
+        default: in.delta[rng.nextU64() % kWheels] = nan; break;
+      }
+    }
+    tracking::TrackerOutput out;
+    const auto t0 = std::chrono::steady_clock::now();
+    const tracking::TrackerResult r = tracker->step(in, out);
+    const double secs =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    res.max_step_seconds = std::max(res.max_step_seconds, secs);
+    ++res.steps;
+    if (r == tracking::TrackerResult::ErrorInvalidInput) ++res.invalid_input_results;
+    if (out.limited) ++res.limited_steps;
+
+    auto problem = [&](const std::string& what) {
+      if (!res.first_problem.empty()) return;
+      std::ostringstream os;
+      os << "episode " << res.episodes << " (seed " << episode_seed << ", path "
+         << pick << "), step " << k << ": " << what;
+      res.first_problem = os.str();
+    };
+    if (!finiteCommand(out.commands)) {
+      ++res.non_finite_commands;
+      problem(nan_input ? "non-finite command (NaN input)" : "non-finite command");
+      break;  // the simulator refuses it; the episode cannot go on
+    }
+    // The limits against the actual (simulated) wheel angles, as runTracking checks them.
+    PerWheel<double> actual{};
+    for (std::size_t i = 0; i < kWheels; ++i) actual[i] = st.wheels[i].delta;
+    const tracking::LimitCheck c =
+        tracking::checkLimits(config, out.commands, prev_delta, prev_V, actual);
+    if (!c.ok()) {
+      ++res.violations;
+      res.violations_range += !c.range;
+      res.violations_speed += !c.speed;
+      res.violations_friction += !c.friction;
+      res.violations_rate += !c.rate;
+      res.violations_lead += !c.lead;
+      res.violations_accel += !c.accel;
+      problem(std::string(nan_input ? "(NaN input) " : "") + "limit violation:" + (c.range ? "" : " range") +
+              (c.speed ? "" : " speed") + (c.friction ? "" : " friction") +
+              (c.rate ? "" : " rate") + (c.lead ? "" : " lead") + (c.accel ? "" : " accel"));
+    }
+    for (std::size_t i = 0; i < kWheels; ++i)
+      res.command_fingerprint += std::abs(out.commands.delta[i]) + std::abs(out.commands.V[i]);
+    prev_delta = out.commands.delta;
+    prev_V = out.commands.V;
+    sim.step(out.commands, dt);
+    if (r == tracking::TrackerResult::Finished) finished = true;
+    if (finished && ++stop_steps > 50) break;  // a second of stop commands, then the next
+  }
+  res.fallbacks += tracker->stats().fallbacks_shifted + tracker->stats().fallbacks_geometric;
+  res.resteers += tracker->stats().resteers;
+  res.episodes_finished += finished;
+}
+
+}  // namespace
+
+SoakResult runSoak(const SoakOptions& o) {
+  checkOptions(o);
+  sim::Random rng(o.seed);
+  SoakResult res;
+  const auto wall0 = std::chrono::steady_clock::now();
+
+  while (res.steps < o.steps) {
+    runEpisode(o, rng, res);  // everything it allocates is freed when it returns
+    ++res.episodes;
+    if (res.episodes == o.warmup_episodes || (o.warmup_episodes == 0 && res.episodes == 1)) {
+      res.heap_baseline = res.heap_max = heapInUse();
+      res.rss_kb_baseline = residentKb();
+    } else if (res.heap_baseline >= 0) {
+      res.heap_max = std::max(res.heap_max, heapInUse());
+    }
+    if (o.on_progress) o.on_progress(static_cast<double>(res.steps) / static_cast<double>(o.steps));
+  }
+  if (res.heap_baseline >= 0) {
+    res.heap_last = heapInUse();
+    res.rss_kb_last = residentKb();
+  }
+  res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return res;
+}
+
+}  // namespace fourws::cli
