@@ -32,6 +32,11 @@ actuators:
 
 tracker:
   dt: 0.05                 # s, 20 Hz on a slower machine
+  # The reference profile uses 60% of the limits (library default 90%): with only 0.5 m/s^2 of
+  # drive and 1 rad/s of steering, 10% left too little to catch up a lag or to turn the
+  # heading back (on a yard path with heading changes, measured: cross-track RMS 1.08 m at
+  # 0.9, 18 mm at 0.7, 1.5 mm at 0.6; the run takes 83 s instead of 75 s).
+  reference_margin: 0.6
   solver:
     horizon: 3
     horizon_step: 0.2

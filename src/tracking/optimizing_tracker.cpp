@@ -21,6 +21,31 @@ Eigen::Vector3d rotateChart(const Eigen::Vector3d& c, double a) {
   return {ca * c.x() - sa * c.y(), sa * c.x() + ca * c.y(), c.z()};
 }
 
+// Share of the actuators' deceleration the recovery targets plan with (the rest: margin for
+// the steering lag and the other error axes). Measured (tests/tracking/
+// test_tracker_recovery.cpp): with 1.0 the field platform (steering lag 0.15 s) still
+// oscillates after offsets of decimetres; 0.5 converges on all three shipped robots.
+constexpr double kRecoveryAuthority = 0.5;
+
+// Direction of travel (world) of a reference sample at `yaw`: that of its twist, or of its
+// chart when it stands, or the heading in a point turn.
+double travelAngle(const ReferenceSample& s, double yaw) {
+  if (std::hypot(s.twist.vx, s.twist.vy) > 1e-9) return yaw + std::atan2(s.twist.vy, s.twist.vx);
+  if (std::hypot(s.chart.x(), s.chart.y()) > 1e-6) return yaw + std::atan2(s.chart.y(), s.chart.x());
+  return yaw;
+}
+
+// What is left after time t of an error e0 whose part beyond `direct` is removed along the
+// switching curve of a double integrator with deceleration `a` (the speed sqrt(2 a |e|) from
+// which it can still stop at zero) and whose first `direct` at once:
+// e(t) = sign(e0) max(0, sqrt(|e0| - direct) - t sqrt(a / 2))^2.
+double recoveredError(double e0, double a, double direct, double t) {
+  const double m = std::abs(e0) - direct;
+  if (!(m > 0.0)) return 0.0;
+  const double r = std::max(0.0, std::sqrt(m) - t * std::sqrt(0.5 * a));
+  return std::copysign(r * r, e0);
+}
+
 }  // namespace
 
 OptimizingTracker::OptimizingTracker(SolverKind solver, const TrackerConfig& config,
@@ -167,6 +192,39 @@ TrackerResult OptimizingTracker::track(const TrackerInput& in, double tau, Track
     x[static_cast<std::size_t>(4 * k + 3)] = s;
   }
 
+  // Recovery targets. Aiming every step at the reference itself asks for a correction that
+  // removes an error within the horizon (a few tenths of a second), at a lateral or heading
+  // speed the steering cannot take back in time: the horizon does not see the rate limit
+  // beyond its end, and the correction overshoots (for errors of centimetres, a limit cycle
+  // of the steering at its rate limit). Instead each step aims at the reference plus what is
+  // left of the current error on the switching curve of the deceleration `a` the actuators
+  // can deliver (recoveredError). Laterally and in heading (p * yaw) that is the steering
+  // turning the wheels' velocities, v * steer_rate_max, so the error is removed as the robot
+  // drives (not by turning the wheels sideways while the reference pulls away: at the
+  // steering range's end the short horizon cannot see the way back), plus, once the
+  // reference has stopped, the drive acceleration. Along the path: the drive acceleration.
+  // kRecoveryAuthority keeps a margin for the steering lag and the other axes. Errors
+  // below the distance the actuators cover in two control periods, a (2 dt)^2 / 2 (with the
+  // drive acceleration laterally too), are still removed within the horizon as before.
+  const ReferenceSample now = ref_.sampleWithinLeg(tau, leg_);
+  const double chi_now = travelAngle(now, now.pose.yaw);
+  const double ex = in.pose.x - now.pose.x, ey = in.pose.y - now.pose.y;
+  const double e_cross = std::cos(chi_now) * ey - std::sin(chi_now) * ex;
+  const double e_along = std::cos(chi_now) * ex + std::sin(chi_now) * ey;
+  const double e_heading = geom.p() * angleDiff(in.pose.yaw, now.pose.yaw);
+  double wheel_speed = 0.0;  // the reference's mean wheel speed
+  for (std::size_t i = 0; i < kWheels; ++i) {
+    const Eigen::Vector2d& P = d.wheel[i];
+    wheel_speed += 0.25 * std::hypot(now.twist.vx - now.twist.omega * P.y(),
+                                     now.twist.vy + now.twist.omega * P.x());
+  }
+  const double steer_accel = kRecoveryAuthority * wheel_speed * lim.steer_rate_max;
+  const double drive_accel = kRecoveryAuthority * lim.drive_accel_max;
+  const double a_lateral = steer_accel + (now.stationary ? drive_accel : 0.0);
+  const double direct_span = 2.0 * config_.dt * config_.dt;  // (2 dt)^2 / 2
+  const double direct_lateral = (steer_accel + drive_accel) * direct_span;
+  const double direct_along = drive_accel * direct_span;
+
   double t_end = tau, elapsed = 0.0;
   for (int k = 0; k < H; ++k) {
     const auto kk = static_cast<std::size_t>(k);
@@ -178,18 +236,17 @@ TrackerResult OptimizingTracker::track(const TrackerInput& in, double tau, Track
     elapsed += h;
     const ReferenceSample end = ref_.sampleWithinLeg(t_end, leg_);
     detail::StepTarget& tg = d.target[kk];
-    tg.x = end.pose.x;
-    tg.y = end.pose.y;
-    tg.yaw = in.pose.yaw + angleDiff(end.pose.yaw, in.pose.yaw);
-    const double heading_error = angleDiff(mid.pose.yaw, in.pose.yaw);
-    tg.twist = rotateChart(twistToChart(geom, mid.twist), heading_error);
-    double chi = end.pose.yaw;
-    const double v = std::hypot(mid.twist.vx, mid.twist.vy);
-    if (v > 1e-9) chi += std::atan2(mid.twist.vy, mid.twist.vx);
-    else if (std::hypot(mid.chart.x(), mid.chart.y()) > 1e-6)
-      chi += std::atan2(mid.chart.y(), mid.chart.x());
+    const double chi = travelAngle(mid, end.pose.yaw);
     tg.cos_chi = std::cos(chi);
     tg.sin_chi = std::sin(chi);
+    const double left_cross = recoveredError(e_cross, a_lateral, direct_lateral, elapsed);
+    const double left_along = recoveredError(e_along, drive_accel, direct_along, elapsed);
+    const double left_heading = recoveredError(e_heading, a_lateral, direct_lateral, elapsed);
+    tg.x = end.pose.x + left_along * tg.cos_chi - left_cross * tg.sin_chi;
+    tg.y = end.pose.y + left_along * tg.sin_chi + left_cross * tg.cos_chi;
+    tg.yaw = in.pose.yaw + angleDiff(end.pose.yaw, in.pose.yaw) + left_heading / geom.p();
+    const double heading_error = angleDiff(mid.pose.yaw, in.pose.yaw);
+    tg.twist = rotateChart(twistToChart(geom, mid.twist), heading_error);
     const Eigen::Vector3d rc = rotateChart(mid.chart, heading_error);
     const double dn = d.plane[kk].dot(rc);
     tg.chart = dn > 0.2 ? Eigen::Vector3d(rc / dn) : d.plane[kk];

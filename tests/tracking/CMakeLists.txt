@@ -21,6 +21,14 @@ target_link_libraries(fourws_tracking_planned_tests PRIVATE
   fourws::tracking fourws::planning GTest::gtest_main fourws_warnings)
 gtest_discover_tests(fourws_tracking_planned_tests DISCOVERY_TIMEOUT 60)
 
+# Recovery from offsets on every shipped robot (robots/*.yaml through fourws::config).
+add_executable(fourws_tracker_recovery_tests test_tracker_recovery.cpp)
+target_compile_definitions(fourws_tracker_recovery_tests PRIVATE
+  FOURWS_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/robots")
+target_link_libraries(fourws_tracker_recovery_tests PRIVATE
+  fourws::tracking fourws::config GTest::gtest_main fourws_warnings)
+gtest_discover_tests(fourws_tracker_recovery_tests DISCOVERY_TIMEOUT 60)
+
 # `fourws track` through the CLI library (the path CSV reader and the run folder).
 if(TARGET fourws_cli)
   add_executable(fourws_track_cli_tests test_track_cli.cpp test_soak.cpp)
