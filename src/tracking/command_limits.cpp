@@ -95,4 +95,21 @@ WheelCommands stopCommand(const TrackerConfig& c, const PerWheel<double>& delta,
   return cmd;
 }
 
+WheelCommands holdOnInvalidInput(const TrackerConfig& c, const PerWheel<double>& prev_delta,
+                                 const PerWheel<double>& prev_V,
+                                 const PerWheel<double>& measured_delta) {
+  PerWheel<double> hold{}, v{};
+  for (std::size_t k = 0; k < kWheels; ++k) {
+    hold[k] = std::isfinite(prev_delta[k]) ? prev_delta[k] : 0.0;
+    v[k] = std::isfinite(prev_V[k]) ? prev_V[k] : 0.0;
+  }
+  WheelCommands cmd = stopCommand(c, hold, v);
+  for (std::size_t k = 0; k < kWheels; ++k)
+    if (std::isfinite(measured_delta[k])) {
+      const Interval iv = reachable(c, cmd.delta[k], measured_delta[k]);
+      cmd.delta[k] = std::clamp(cmd.delta[k], iv.lo, iv.hi);
+    }
+  return cmd;
+}
+
 }  // namespace fourws::tracking

@@ -67,8 +67,9 @@ std::string OptimizingTracker::name() const {
 TrackerResult OptimizingTracker::step(const TrackerInput& in, TrackerOutput& out) {
   ++stats_.steps;
   if (!detail::finiteInput(in)) {
-    const PerWheel<double> hold = initialized_ ? prev_.delta : PerWheel<double>{};
-    out.commands = stopCommand(config_, hold, initialized_ ? prev_.V : PerWheel<double>{});
+    const PerWheel<double> hold = initialized_ ? prev_.delta : in.delta;
+    out.commands = holdOnInvalidInput(config_, hold, initialized_ ? prev_.V : PerWheel<double>{},
+                                      in.delta);
     out.icr = Icr();
     out.twist = Twist{};
     out.iterations = 0;

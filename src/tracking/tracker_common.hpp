@@ -51,7 +51,8 @@ inline std::optional<TrackerResult> baselineStepStart(const TrackerConfig& c,
   out.mode = TrackerMode::Tracking;
   out.reference_time = in.t;
   if (!finiteInput(in)) {
-    out.commands = stopCommand(c, in.delta, PerWheel<double>{});
+    // A baseline keeps no previous command: hold the measured angles (0 where not finite).
+    out.commands = holdOnInvalidInput(c, in.delta, PerWheel<double>{}, in.delta);
     return TrackerResult::ErrorInvalidInput;
   }
   if (finished(c, ref, in.t, in.pose)) {

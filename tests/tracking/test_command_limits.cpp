@@ -84,3 +84,45 @@ TEST(CommandLimits, StopCommandBrakesAtTheLimitAndHoldsAngles) {
   EXPECT_DOUBLE_EQ(s.V[3], -0.4 + dv);
   for (std::size_t i = 0; i < kWheels; ++i) EXPECT_EQ(s.delta[i], delta[i]);
 }
+
+TEST(CommandLimits, InvalidInputHoldsWithinTheLeadOfFiniteMeasurements) {
+  const TrackerConfig c;
+  sim::Random rng(17);
+  auto u = [&](double lo, double hi) { return lo + (hi - lo) * rng.uniform(); };
+  const double lead = c.limits.steer_rate_max * (c.dt + c.limits.steer_lag_tau);
+  const double rate = c.limits.steer_rate_max * c.dt;
+  for (int trial = 0; trial < 20000; ++trial) {
+    PerWheel<double> prev_delta{}, prev_V{}, measured{};
+    for (std::size_t i = 0; i < kWheels; ++i) {
+      prev_delta[i] = u(-0.5 * kPi, 0.5 * kPi);
+      // The actuator lags up to a little more than the lead allows.
+      measured[i] = std::clamp(prev_delta[i] + u(-1.5 * lead, 1.5 * lead), -0.5 * kPi, 0.5 * kPi);
+      prev_V[i] = u(-1, 1);
+    }
+    const std::size_t bad = static_cast<std::size_t>(trial % 5);  // 4: no NaN
+    if (bad < kWheels) measured[bad] = NAN;
+    const WheelCommands cmd = holdOnInvalidInput(c, prev_delta, prev_V, measured);
+    for (std::size_t i = 0; i < kWheels; ++i) {
+      ASSERT_TRUE(std::isfinite(cmd.delta[i]) && std::isfinite(cmd.V[i])) << trial;
+      EXPECT_LE(std::abs(cmd.V[i]), std::abs(prev_V[i]));  // braking
+      if (i == bad) {
+        EXPECT_EQ(cmd.delta[i], prev_delta[i]) << trial;  // nothing to go by: hold
+        continue;
+      }
+      const bool both = std::abs(measured[i] - prev_delta[i]) <= lead + rate;
+      if (both) {
+        EXPECT_LE(std::abs(cmd.delta[i] - measured[i]), lead * (1 + 1e-12)) << trial;
+        EXPECT_LE(std::abs(cmd.delta[i] - prev_delta[i]), rate * (1 + 1e-12)) << trial;
+      } else {  // unreachable within the rate: the lead wins, as in enforceLimits
+        EXPECT_LE(std::abs(cmd.delta[i] - measured[i]), lead * (1 + 1e-12)) << trial;
+      }
+    }
+  }
+  // Nothing known at all (no previous command, NaN measurements): straight wheels, standing.
+  PerWheel<double> nan4{NAN, NAN, NAN, NAN};
+  const WheelCommands z = holdOnInvalidInput(c, nan4, nan4, nan4);
+  for (std::size_t i = 0; i < kWheels; ++i) {
+    EXPECT_EQ(z.delta[i], 0.0);
+    EXPECT_EQ(z.V[i], 0.0);
+  }
+}

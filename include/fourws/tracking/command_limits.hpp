@@ -40,4 +40,11 @@ bool enforceLimits(const TrackerConfig& config, WheelCommands& cmd,
 WheelCommands stopCommand(const TrackerConfig& config, const PerWheel<double>& delta,
                           const PerWheel<double>& prev_V);
 
+/// The answer to a measurement the tracker cannot use (NaN): stopCommand(prev_delta, prev_V)
+/// with each angle then moved into its reachable interval (rate and lead limits) where the
+/// measured angle is finite. Non-finite previous values count as 0 (no command yet).
+WheelCommands holdOnInvalidInput(const TrackerConfig& config, const PerWheel<double>& prev_delta,
+                                 const PerWheel<double>& prev_V,
+                                 const PerWheel<double>& measured_delta);
+
 }  // namespace fourws::tracking
