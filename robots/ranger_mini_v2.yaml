@@ -32,5 +32,8 @@ actuators:
   steer_noise_sigma: 0.1deg
   speed_noise_sigma: 0.005
 
+# The library's tracker defaults otherwise: the optimizing tracker's recovery targets respect
+# this robot's steering (3 rad/s at up to 1.5 m/s); measured on the warehouse_aisles path and
+# from random offsets (tests/tracking/test_tracker_recovery.cpp) it needs no further tuning.
 tracker:
   dt: 0.02

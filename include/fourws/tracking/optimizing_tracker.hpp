@@ -12,6 +12,11 @@
 /// angle), |V_i| <= v_max, |V_i| <= sqrt(mu g r_i), the drive acceleration. Objective: the
 /// predicted pose error against the timed reference (cross-track above along-track, plus
 /// heading), the twist error (speed), the distance to the reference's ICR and the ICR's change.
+/// The pose targets are the reference plus what is left of the current error when it is
+/// removed along the switching curve of the deceleration the actuators can deliver (speed x
+/// steering rate laterally and in heading, the drive acceleration along the path): a
+/// correction the short horizon asks for can always be stopped in time, so large errors are
+/// recovered without overshoot or a limit cycle of the rate-limited steering.
 ///
 /// Flips are decided for the whole robot by the reference (ReferenceLeg): at a leg boundary the
 /// robot is braked to a stop, every wheel turns to the next leg's angles, and the tracker's
