@@ -32,8 +32,12 @@ actuators:
   steer_noise_sigma: 0.1deg
   speed_noise_sigma: 0.005
 
-# The library's tracker defaults otherwise: the optimizing tracker's recovery targets respect
-# this robot's steering (3 rad/s at up to 1.5 m/s); measured on the warehouse_aisles path and
-# from random offsets (tests/tracking/test_tracker_recovery.cpp) it needs no further tuning.
 tracker:
   dt: 0.02
+  # The reference profile uses 60% of the limits (library default 90%). At 1.5 m/s this
+  # robot's references on curvy paths are limited by the steering rate, not the speed; with
+  # 90% of it taken by the reference, the steering (40 ms lag) falls behind on heading changes
+  # and cannot catch up (measured, `fourws bench track --robot`, NLopt: s_curve_heading 151 mm
+  # cross-track RMS and random_0..2 49-130 mm at 0.9; 2.2 mm and 0.3-6.8 mm at 0.7; every
+  # analytic path below 0.6 mm at 0.6).
+  reference_margin: 0.6
