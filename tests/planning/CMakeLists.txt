@@ -9,7 +9,11 @@ target_compile_definitions(fourws_planning_tests PRIVATE
   FOURWS_SHARED_MAPS_DIR="${PROJECT_SOURCE_DIR}/../shared/maps"
   FOURWS_PROJECT_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps")
 target_link_libraries(fourws_planning_tests PRIVATE fourws::planning GTest::gtest_main fourws_warnings)
-gtest_discover_tests(fourws_planning_tests DISCOVERY_TIMEOUT 60)
+# Under the asan-ubsan preset: full malloc stacks through OMPL (built without frame pointers)
+# so that tests/sanitizers/lsan.supp can name the known leak in OMPL's LazyPRM. Ignored
+# without AddressSanitizer.
+gtest_discover_tests(fourws_planning_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::fast_unwind_on_malloc=0")
 
 # The CLI: bad input exits 2 with a message, a good plan exits 0 and writes the CSV.
 if(TARGET fourws)

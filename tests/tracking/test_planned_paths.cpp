@@ -48,7 +48,8 @@ std::vector<Pose2> plannedPath(const std::string& scenario) {
 TEST(PlannedPaths, IpoptDrivesAWarehousePlanToTheEnd) {
   const std::vector<Pose2> path = plannedPath("warehouse_aisles");
   ASSERT_GT(path.size(), 100u);
-  const TrackerConfig config;
+  TrackerConfig config;
+  config.solver.max_cpu_time = 60.0;  // no cap: the figures must not depend on the machine's speed
   const auto ref = ReferenceTrajectory::fromPath(path, config);
   auto tracker = makeTracker(TrackerKind::Ipopt, config, ref);
   RunOptions o;

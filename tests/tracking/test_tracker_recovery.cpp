@@ -54,7 +54,10 @@ struct Recovery {
   double final_error = 0.0;  ///< m
 };
 
-Recovery recover(const RobotConfig& robot, TrackerKind kind, bool crab, std::uint64_t seed) {
+Recovery recover(RobotConfig robot, TrackerKind kind, bool crab, std::uint64_t seed) {
+  // No CPU-time cap per step: a step that hits it falls back, and the figures asserted here
+  // would depend on how fast the machine (or a sanitizer build) is.
+  robot.tracker.solver.max_cpu_time = 60.0;
   const Line line = makeLine(crab);
   const auto ref = ReferenceTrajectory::fromPath(line.poses, robot.tracker);
   auto tracker = makeTracker(kind, robot.tracker, ref);

@@ -25,8 +25,16 @@ std::vector<Pose2> suitePath(const std::string& name) {
   return {};
 }
 
+// No CPU-time cap per step: a step that hits it falls back, so the tracking figures asserted
+// here would depend on how fast the machine (or a sanitizer build) is.
+TrackerConfig uncappedConfig() {
+  TrackerConfig c;
+  c.solver.max_cpu_time = 60.0;
+  return c;
+}
+
 TrackingRun run(TrackerKind kind, const std::vector<Pose2>& poses, bool ideal,
-                std::uint64_t seed = 0, const TrackerConfig& config = {}) {
+                std::uint64_t seed = 0, const TrackerConfig& config = uncappedConfig()) {
   const auto ref = ReferenceTrajectory::fromPath(poses, config);
   auto tracker = makeTracker(kind, config, ref);
   RunOptions o;
@@ -91,7 +99,7 @@ TEST(Trackers, NloptDrivesEverySuitePathToTheEnd) {
 // actuators, no emitted command breaks a limit.
 TEST(Trackers, LimitsNeverViolatedFromRandomStates) {
   sim::Random rng(2024);
-  const TrackerConfig config;
+  const TrackerConfig config = uncappedConfig();
   for (int trial = 0; trial < 24; ++trial) {
     const auto suite = analyticSuite(100 + static_cast<std::uint64_t>(trial), 1);
     const SuitePath& sp = trial % 3 == 0 ? suite.back() : suite[static_cast<std::size_t>(trial) % (suite.size() - 1)];
@@ -150,7 +158,7 @@ TEST(Trackers, FlipCompletesWithoutChatter) {
 // A forced solver failure (one iteration allowed) falls back, is counted, and still emits only
 // commands within the limits.
 TEST(Trackers, ForcedSolverFailureFallsBackCleanly) {
-  TrackerConfig config;
+  TrackerConfig config = uncappedConfig();
   config.solver.max_iterations = 1;
   for (TrackerKind kind : {TrackerKind::Ipopt, TrackerKind::Nlopt}) {
     const auto poses = suitePath("circle_1m");
@@ -173,7 +181,7 @@ TEST(Trackers, ForcedSolverFailureFallsBackCleanly) {
 
 TEST(Trackers, DeterministicPerSeed) {
   const auto poses = suitePath("s_curve_heading");
-  TrackerConfig config;
+  TrackerConfig config = uncappedConfig();
   config.solver.max_cpu_time = 10.0;  // only the iteration limit, which does not depend on load
   for (TrackerKind kind : {TrackerKind::Ipopt, TrackerKind::Nlopt, TrackerKind::Swerve}) {
     const TrackingRun a = run(kind, poses, false, 9, config);
@@ -191,7 +199,7 @@ TEST(Trackers, DeterministicPerSeed) {
 }
 
 TEST(Trackers, InvalidInputGivesAStopCommand) {
-  const TrackerConfig config;
+  const TrackerConfig config = uncappedConfig();
   const auto ref = ReferenceTrajectory::fromPath(suitePath("straight"), config);
   for (TrackerKind kind : {TrackerKind::Ipopt, TrackerKind::Nlopt, TrackerKind::Direct, TrackerKind::Swerve}) {
     auto t = makeTracker(kind, config, ref);
@@ -232,7 +240,7 @@ TEST(Trackers, BeatsTheBaselinesOnCrossTrack) {
 // wheel must not snap to 0 or swing: its commanded angle moves within the rate limit, its speed
 // stays near 0, and the run ends at the path's end.
 TEST(Trackers, PivotAboutAWheelKeepsThatWheelSteady) {
-  const TrackerConfig config;
+  const TrackerConfig config = uncappedConfig();
   const Eigen::Vector2d P4 = config.geometry.wheel(3);
   std::vector<Pose2> p;
   for (int k = 0; k <= 90; ++k) {
