@@ -15,7 +15,7 @@ targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(maneuver_jsonl cli_values robot_yaml recorded_path map_yaml pgm scenarios)
 parallel=${FUZZ_PARALLEL:-1}
 
-command -v clang++ >/dev/null || { echo "fuzz.sh: needs clang++ (apt-get install clang libclang-rt-14-dev)" >&2; exit 2; }
+scripts/setup.sh clang libclang-rt-14-dev
 cmake --preset libfuzzer >/dev/null
 cmake --build build-fuzz -j2 --target "${targets[@]/#/fuzz_}"
 

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages fourws needs, when any is missing. Idempotent and
 # non-interactive; works as root or through sudo. Used by scripts/demo.sh, scripts/test.sh
-# and .ci/run.
+# and .ci/run. Extra package names on the command line are installed too (scripts/fuzz.sh:
+# clang and its sanitizer runtimes).
 set -euo pipefail
 
 packages=(
@@ -18,6 +19,8 @@ packages=(
   libbenchmark-dev         # benchmarks
   python3 python3-matplotlib python3-numpy python3-yaml python3-pil   # figures, plots, reports
 )
+
+packages+=("$@")
 
 missing=()
 for p in "${packages[@]}"; do
