@@ -8,6 +8,7 @@ add_executable(fourws_planning_tests
 target_compile_definitions(fourws_planning_tests PRIVATE
   FOURWS_SHARED_MAPS_DIR="${PROJECT_SOURCE_DIR}/../shared/maps"
   FOURWS_PROJECT_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps")
+target_include_directories(fourws_planning_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(fourws_planning_tests PRIVATE fourws::planning GTest::gtest_main fourws_warnings)
 # Under the asan-ubsan preset: full malloc stacks through OMPL (built without frame pointers)
 # so that tests/sanitizers/lsan.supp can name the known leak in OMPL's LazyPRM. Ignored

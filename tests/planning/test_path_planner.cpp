@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "test_support/time_scale.hpp"
 #include "fourws/maps/path_lower_bound.hpp"
 #include "fourws/maps/scenarios.hpp"
 #include "planning_test_util.hpp"
@@ -26,7 +27,7 @@ TEST_P(EveryPlanner, SolvesTheYardWithANonzeroGoalYaw) {
   rq.start = {1.5, 1.5, 0.0};
   rq.goal = {18.5, 18.5, 2.5};
   rq.planner = GetParam();
-  rq.time_budget = 5.0;
+  rq.time_budget = 5.0 * testTimeScale();
   rq.stop_at_first_solution = true;
   const PlanResult r = planner.plan(rq);
   ASSERT_EQ(r.status, PlanStatus::Exact) << r.message;
@@ -47,7 +48,7 @@ TEST_P(EveryPlanner, UsesTheBudgetAndImprovesOnTheOpenField) {
   rq.start = {1.5, 1.5, 0.0};
   rq.goal = {18.5, 13.5, -2.0};
   rq.planner = GetParam();
-  rq.time_budget = 0.2;
+  rq.time_budget = 0.2 * testTimeScale();
   const PlanResult r = planner.plan(rq);
   ASSERT_EQ(r.status, PlanStatus::Exact) << r.message;
   EXPECT_TRUE(pathIsFree(planner.checker(), r, rq.start, rq.goal, rq.interpolation_spacing));
@@ -68,7 +69,7 @@ TEST(PathPlanner, LowerBoundHoldsOnEveryScenario) {
     PlanRequest rq;
     rq.start = s.start;
     rq.goal = s.goal;
-    rq.time_budget = 5.0;
+    rq.time_budget = 5.0 * testTimeScale();
     rq.seed = 3;
     const PlanResult r = planner.plan(rq);
     ASSERT_EQ(r.status, PlanStatus::Exact) << s.name << ": " << r.message;
@@ -127,7 +128,7 @@ TEST(PathPlanner, DoorwayNeedsCrabbing) {
   PlanRequest rq;
   rq.start = {2.0, 1.5, 0.0};
   rq.goal = {12.0, 8.0, 0.0};
-  rq.time_budget = 10.0;
+  rq.time_budget = 10.0 * testTimeScale();
   const PlanResult crab = planner.plan(rq);
   ASSERT_EQ(crab.status, PlanStatus::Exact) << crab.message;
   EXPECT_TRUE(pathIsFree(planner.checker(), crab, rq.start, rq.goal, rq.interpolation_spacing));
@@ -146,7 +147,7 @@ TEST(PathPlanner, DoorwayNeedsCrabbing) {
   // A car (Reeds-Shepp) cannot make it.
   rq.motion = MotionModel::ReedsShepp;
   rq.min_turning_radius = 0.8;
-  rq.time_budget = 1.0;
+  rq.time_budget = 1.0 * testTimeScale();
   const PlanResult car = planner.plan(rq);
   EXPECT_NE(car.status, PlanStatus::Exact) << car.message;
 }
@@ -159,7 +160,7 @@ TEST(PathPlanner, ReedsSheppPathsDriveAlongTheHeading) {
   rq.goal = {10.0, 9.0, 3.0};
   rq.motion = MotionModel::ReedsShepp;
   rq.min_turning_radius = 1.2;
-  rq.time_budget = 0.5;
+  rq.time_budget = 0.5 * testTimeScale();
   const PlanResult r = planner.plan(rq);
   ASSERT_EQ(r.status, PlanStatus::Exact) << r.message;
   EXPECT_TRUE(pathIsFree(planner.checker(), r, rq.start, rq.goal, rq.interpolation_spacing));
@@ -185,7 +186,7 @@ TEST(PathPlanner, ClearanceObjectiveAndRawPaths) {
   rq.goal = {18.5, 18.5, 0.0};
   rq.planner = PlannerType::RRTstar;
   rq.clearance_weight = 1.0;
-  rq.time_budget = 1.0;
+  rq.time_budget = 1.0 * testTimeScale();
   const PlanResult r = planner.plan(rq);
   ASSERT_EQ(r.status, PlanStatus::Exact) << r.message;
   EXPECT_TRUE(pathIsFree(planner.checker(), r, rq.start, rq.goal, rq.interpolation_spacing));

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "test_support/time_scale.hpp"
 #include "planning_test_util.hpp"
 
 namespace fourws::planning {
@@ -29,7 +30,7 @@ PlanRequest request(Pose2 s, Pose2 g) {
   PlanRequest rq;
   rq.start = s;
   rq.goal = g;
-  rq.time_budget = 0.3;
+  rq.time_budget = 0.3 * testTimeScale();
   return rq;
 }
 
@@ -64,7 +65,7 @@ TEST(PlannerOutcomes, EnclosedGoalGivesNoPathWithinTheBudget) {
   for (PlannerType t : allPlannerTypes()) {
     PlanRequest rq = request({2.0, 2.0, 0.0}, {7.0, 7.0, 0.0});
     rq.planner = t;
-    rq.time_budget = 0.2;
+    rq.time_budget = 0.2 * testTimeScale();
     const PlanResult r = p.plan(rq);
     EXPECT_TRUE(r.status == PlanStatus::NoPath || r.status == PlanStatus::Approximate)
         << plannerName(t) << ": " << toString(r.status) << " " << r.message;
@@ -122,7 +123,7 @@ TEST(PlannerOutcomes, OmplPrintsNothing) {
   for (PlannerType t : allPlannerTypes()) {
     PlanRequest rq = request({2.0, 2.0, 0.0}, {4.0, 8.0, 1.0});
     rq.planner = t;
-    rq.time_budget = 0.05;
+    rq.time_budget = 0.05 * testTimeScale();
     rq.seed = 5;  // reseeding makes OMPL 1.5.2 log an error, which must not show
     (void)p.plan(rq);
   }

@@ -17,6 +17,7 @@ add_executable(fourws_tracking_planned_tests test_planned_paths.cpp)
 target_compile_definitions(fourws_tracking_planned_tests PRIVATE
   FOURWS_SHARED_MAPS_DIR="${PROJECT_SOURCE_DIR}/../shared/maps"
   FOURWS_PROJECT_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps")
+target_include_directories(fourws_tracking_planned_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(fourws_tracking_planned_tests PRIVATE
   fourws::tracking fourws::planning GTest::gtest_main fourws_warnings)
 gtest_discover_tests(fourws_tracking_planned_tests DISCOVERY_TIMEOUT 60)

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <string>
 
+#include "test_support/time_scale.hpp"
 #include "fourws/maps/footprint.hpp"
 #include "fourws/maps/map_loader.hpp"
 #include "fourws/maps/scenarios.hpp"
@@ -34,7 +35,7 @@ std::vector<Pose2> plannedPath(const std::string& scenario) {
   rq.goal = it->goal;
   rq.planner = planning::PlannerType::RRTConnect;
   rq.seed = 1;
-  rq.time_budget = 5.0;
+  rq.time_budget = 5.0 * testTimeScale();
   rq.compute_clearance = false;
   const planning::PlanResult res = planner.plan(rq);
   EXPECT_TRUE(res.solved()) << scenario << ": " << res.message;
