@@ -72,13 +72,16 @@ std::string mutateLines(const std::string& text, std::mt19937_64& rng) {
   return joinLines(lines);
 }
 
+// Characters with a meaning in YAML, inserted by mutateBytes.
+constexpr char kYamlSyntax[] = "{}[]:,-?&*!|>'\"%@`#\t\n ";
+
 std::string mutateBytes(std::string s, std::mt19937_64& rng) {
   const int edits = 1 + static_cast<int>(rng() % 6);
   for (int e = 0; e < edits; ++e) {
     const std::size_t at = s.empty() ? 0 : rng() % s.size();
     switch (rng() % 4) {
       case 0: if (!s.empty()) s[at] = static_cast<char>(rng()); break;
-      case 1: s.insert(at, 1, "{}[]:,-?&*!|>'\"%@`#\t\n "[rng() % 24]); break;
+      case 1: s.insert(at, 1, kYamlSyntax[rng() % (sizeof kYamlSyntax - 1)]); break;
       case 2: if (!s.empty()) s.erase(at, 1 + rng() % 16); break;
       default: s.resize(at);
     }
