@@ -3,5 +3,6 @@
 add_test(NAME install.consumer_builds_against_install_tree
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.sh
                  ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/consumer
-                 ${CMAKE_CURRENT_BINARY_DIR}/work)
+                 ${CMAKE_CURRENT_BINARY_DIR}/work
+                 ${CMAKE_CXX_COMPILER} "${CMAKE_CXX_FLAGS}" "${CMAKE_EXE_LINKER_FLAGS}")
 set_tests_properties(install.consumer_builds_against_install_tree PROPERTIES TIMEOUT 600)
