@@ -65,7 +65,7 @@ TEST(PlannerOutcomes, EnclosedGoalGivesNoPathWithinTheBudget) {
   for (PlannerType t : allPlannerTypes()) {
     PlanRequest rq = request({2.0, 2.0, 0.0}, {7.0, 7.0, 0.0});
     rq.planner = t;
-    rq.time_budget = 0.2 * testTimeScale();
+    rq.time_budget = 0.2;  // not scaled: there is no path, and the message names the budget
     const PlanResult r = p.plan(rq);
     EXPECT_TRUE(r.status == PlanStatus::NoPath || r.status == PlanStatus::Approximate)
         << plannerName(t) << ": " << toString(r.status) << " " << r.message;
