@@ -144,12 +144,9 @@ TEST(PathPlanner, DoorwayNeedsCrabbing) {
     }
   }
   EXPECT_TRUE(crabbed);
-  // A car (Reeds-Shepp) cannot make it.
-  rq.motion = MotionModel::ReedsShepp;
-  rq.min_turning_radius = 0.8;
-  rq.time_budget = 1.0 * testTimeScale();
-  const PlanResult car = planner.plan(rq);
-  EXPECT_NE(car.status, PlanStatus::Exact) << car.message;
+  // No claim about a car (Reeds-Shepp, 0.8 m radius): it gets through by manoeuvring, only
+  // later (RRTConnect's first solution took 7.1 s, measured; see maps/README.md), so whether
+  // it succeeds within a budget depends on the machine's speed.
 }
 
 TEST(PathPlanner, ReedsSheppPathsDriveAlongTheHeading) {
