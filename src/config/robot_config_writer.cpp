@@ -75,6 +75,7 @@ std::string robotConfigToYaml(const RobotConfig& c) {
     << "  flip_hysteresis: " << num(t.flip_hysteresis) << "\n"
     << "  resteer_angle: " << num(t.resteer_angle) << "\n"
     << "  reference_margin: " << num(t.reference_margin) << "\n"
+    << "  recovery_time_constant: " << num(t.recovery_time_constant) << "\n"
     << "  align_tolerance: " << num(t.align_tolerance) << "\n"
     << "  finish_position_tolerance: " << num(t.finish_position_tolerance) << "\n"
     << "  finish_heading_tolerance: " << num(t.finish_heading_tolerance) << "\n"

@@ -209,6 +209,8 @@ void readTracker(YamlSource& src, Reader& top, RobotConfig& c) {
   t.flip_hysteresis = r.angle("flip_hysteresis", t.flip_hysteresis);
   t.resteer_angle = r.angle("resteer_angle", t.resteer_angle);
   t.reference_margin = r.number("reference_margin", "", t.reference_margin);
+  t.recovery_time_constant =
+      r.number("recovery_time_constant", "", t.recovery_time_constant);
   t.align_tolerance = r.angle("align_tolerance", t.align_tolerance);
   t.finish_position_tolerance = r.number("finish_position_tolerance", "m", t.finish_position_tolerance);
   t.finish_heading_tolerance = r.angle("finish_heading_tolerance", t.finish_heading_tolerance);

@@ -71,7 +71,18 @@ double travelAngle(const ReferenceSample& s, double yaw) {
 // switching curve of a double integrator with deceleration `a` (the speed sqrt(2 a |e|) from
 // which it can still stop at zero) and whose first `direct` at once:
 // e(t) = sign(e0) max(0, sqrt(|e0| - direct) - t sqrt(a / 2))^2.
-double recoveredError(double e0, double a, double direct, double t) {
+// With a time constant T > 0 the last 2 a T^2 of the error (where the curve's speed
+// sqrt(2 a e) falls below e / T) decays as exp(-t / T) instead, and nothing goes at once.
+double recoveredError(double e0, double a, double direct, double t, double T) {
+  if (T > 0.0) {
+    const double m = std::abs(e0);
+    const double e_lin = 2.0 * a * T * T;
+    if (!(m > e_lin)) return e0 * std::exp(-t / T);
+    const double t_lin = (std::sqrt(m) - std::sqrt(e_lin)) / std::sqrt(0.5 * a);
+    if (t >= t_lin) return std::copysign(e_lin * std::exp(-(t - t_lin) / T), e0);
+    const double r = std::sqrt(m) - t * std::sqrt(0.5 * a);
+    return std::copysign(r * r, e0);
+  }
   const double m = std::abs(e0) - direct;
   if (!(m > 0.0)) return 0.0;
   const double r = std::max(0.0, std::sqrt(m) - t * std::sqrt(0.5 * a));
@@ -397,9 +408,10 @@ void OptimizingTracker::setTargets(const TrackerInput& in, double tau,
     const double chi = travelAngle(mid, end.pose.yaw);
     tg.cos_chi = std::cos(chi);
     tg.sin_chi = std::sin(chi);
-    const double left_cross = recoveredError(e_cross, a_lateral, direct_lateral, elapsed);
-    const double left_along = recoveredError(e_along, drive_accel, direct_along, elapsed);
-    const double left_heading = recoveredError(e_heading, a_lateral, direct_lateral, elapsed);
+    const double T = config_.recovery_time_constant;
+    const double left_cross = recoveredError(e_cross, a_lateral, direct_lateral, elapsed, T);
+    const double left_along = recoveredError(e_along, drive_accel, direct_along, elapsed, T);
+    const double left_heading = recoveredError(e_heading, a_lateral, direct_lateral, elapsed, T);
     tg.x = end.pose.x + left_along * tg.cos_chi - left_cross * tg.sin_chi;
     tg.y = end.pose.y + left_along * tg.sin_chi + left_cross * tg.cos_chi;
     tg.yaw = in.pose.yaw + angleDiff(end.pose.yaw, in.pose.yaw) + left_heading / geom.p();

@@ -46,6 +46,8 @@ void TrackerConfig::validate() const {
     detail::invalid("resteer_angle", resteer_angle, "in (0, pi] rad");
   if (!std::isfinite(reference_margin) || !(reference_margin > 0.0) || reference_margin > 1.0)
     detail::invalid("reference_margin", reference_margin, "in (0, 1]");
+  detail::requireRange("recovery_time_constant", recovery_time_constant, 0.0, 10.0,
+                       "in [0, 10] s");
   detail::requireFinitePositive("align_tolerance", align_tolerance);
   detail::requireFinitePositive("finish_position_tolerance", finish_position_tolerance);
   detail::requireFinitePositive("finish_heading_tolerance", finish_heading_tolerance);

@@ -71,6 +71,14 @@ struct TrackerConfig {
   /// Fraction of the limits the reference speed profile uses (in (0, 1]); the rest is margin
   /// for feedback.
   double reference_margin = 0.9;
+  /// s, >= 0: errors the recovery removes exponentially with this time constant rather than
+  /// along the actuators' switching curve (which corrects small errors with a gain that grows
+  /// without bound as they vanish, so measurement noise drives the steering into a limit
+  /// cycle). The linear zone ends where both give the same correction speed, 2 a T^2. 0: the
+  /// switching curve down to zero, with errors below two control periods' reach removed at
+  /// once (for exact measurements). The default 0.1 s was chosen on the suite with the default
+  /// sensors (docs/metrics.md).
+  double recovery_time_constant = 0.1;
   /// Re-steering is done when every wheel is within this of its target (rad, > 0).
   double align_tolerance = degToRad(1.5);
   /// The run is finished when the reference has ended and the robot is within these
