@@ -3,6 +3,7 @@
 add_library(fourws_cli STATIC
   cli_parse.cpp
   run_folder.cpp
+  plant_options.cpp
   progress_line.cpp
   maneuver_jsonl.cpp
   maneuver_command.cpp

@@ -11,6 +11,7 @@
 #include "actuator_preset.hpp"
 #include "cli_parse.hpp"
 #include "commands.hpp"
+#include "plant_options.hpp"
 #include "progress_line.hpp"
 #include "fourws/eval/soak.hpp"
 #include "track_run.hpp"
@@ -28,6 +29,7 @@ struct SoakArgs {
   std::uint64_t seed = 1;
   double max_heap_growth_mib = 4.0;
   bool json = false, quiet = false;
+  PlantArgs plant{"kinematic", "ideal"};  // fast, and the perturbations are the soak's own
 };
 
 int runSoakCommand(const SoakArgs& a) {
@@ -36,6 +38,12 @@ int runSoakCommand(const SoakArgs& a) {
   o.tracker = tracking::parseTrackerKind(a.tracker);
   o.seed = a.seed;
   o.robot = robotFromOption(a.robot);
+  try {
+    o.plant = config::parsePlantKind(a.plant.plant);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("--plant: ") + e.what());
+  }
+  o.sensors = sensorsFromArgs(a.plant);
   if (!(a.max_heap_growth_mib >= 0.0))
     throw std::invalid_argument("--max-heap-growth: must be >= 0 MiB");
   ProgressLine bar("bench soak", a.quiet || a.json);
@@ -55,6 +63,8 @@ int runSoakCommand(const SoakArgs& a) {
     nlohmann::json j = {
         {"tracker", a.tracker},
         {"robot", o.robot.name},
+        {"plant", a.plant.plant},
+        {"sensors", a.plant.sensors},
         {"seed", a.seed},
         {"steps", r.steps},
         {"episodes", r.episodes},
@@ -85,7 +95,8 @@ int runSoakCommand(const SoakArgs& a) {
   } else if (!a.quiet) {
     std::ostringstream os;
     os.precision(4);
-    os << "bench soak: " << a.tracker << " on " << o.robot.name << ", seed " << a.seed << ": "
+    os << "bench soak: " << a.tracker << " on " << o.robot.name << " (" << a.plant.plant
+       << " plant, " << a.plant.sensors << " sensors), seed " << a.seed << ": "
        << r.steps << " steps in " << r.episodes << " episodes (" << r.episodes_finished
        << " reached the end), " << r.wall_seconds << " s\n"
        << "limit violations " << r.violations << " (audit: " << auditText(r.audit)
@@ -123,6 +134,7 @@ void addBenchSoakCommand(CLI::App& bench, int& exit_code) {
       ->check(CLI::IsMember({"ipopt", "nlopt", "direct", "swerve", "ipopt-rbeta"}))
       ->capture_default_str();
   sub->add_option("--robot", a->robot, kRobotHelp);
+  addPlantOptions(sub, a->plant);
   sub->add_option("--seed", a->seed, "seed of the references, starts and perturbations")
       ->capture_default_str();
   sub->add_option("--max-heap-growth", a->max_heap_growth_mib,

@@ -24,7 +24,9 @@
 #include "fourws/planning/path_planner.hpp"
 #include "fourws/eval/closed_loop.hpp"
 #include "fourws/eval/suite_paths.hpp"
+#include "plant_options.hpp"
 #include "progress_line.hpp"
+#include "run_folder.hpp"
 #include "track_run.hpp"
 
 namespace fourws::cli {
@@ -35,6 +37,8 @@ struct BenchArgs {
   std::uint64_t seed = 1;
   int random = 3, jobs = 1;
   bool json = false;
+  PlantArgs plant;
+  std::string runs;  // folder of per-case run folders ("" for none)
   /// Scenarios of the scenario file planned with RRTConnect and tracked as plan_<name>.
   std::string planned = "warehouse_aisles,doorway_crab,yard_cross,maze_corners,depot_across";
   std::string scenario_file = std::string(FOURWS_SOURCE_DIR) + "/maps/scenarios.yaml";
@@ -94,17 +98,30 @@ std::vector<eval::SuitePath> plannedSuite(const BenchArgs& a) {
 }
 
 nlohmann::json runCase(const eval::SuitePath& p, tracking::TrackerKind kind,
-                       const tracking::TrackerConfig& config, const sim::ActuatorModel& act,
-                       std::uint64_t seed) {
+                       const RobotConfig& robot, const tracking::TrackerConfig& config,
+                       const sim::ActuatorModel& act, const PlantArgs& plant_args,
+                       std::uint64_t seed, const std::string& runs) {
   const auto ref = tracking::ReferenceTrajectory::fromPath(p.poses, config);
   auto tracker = tracking::makeTracker(kind, config, ref);
   eval::RunOptions opt;
   opt.actuators = act;
   opt.seed = seed;
-  const auto run = eval::runTracking(*tracker, ref, config, opt);
+  opt.sensors = sensorsFromArgs(plant_args);
+  const std::unique_ptr<sim::Plant> plant = makeRunPlant(plant_args, robot, act, seed);
+  const auto run = eval::runTracking(*tracker, ref, config, *plant, opt);
   nlohmann::json j = metricsJson(run.metrics);
   j["path"] = p.name;
   j["tracker"] = tracking::toString(kind);
+  if (!runs.empty()) {
+    nlohmann::json summary = limitsJson(config);
+    summary["tracker"] = j["tracker"];
+    summary["path"] = p.name;
+    summary.update(plantJson(plant_args));
+    summary["seed"] = seed;
+    summary["metrics"] = j;
+    writeRunFolder(std::filesystem::path(runs) / (p.name + "_" + j["tracker"].get<std::string>()),
+                   run, summary);
+  }
   return j;
 }
 
@@ -119,14 +136,16 @@ void printTable(const std::vector<nlohmann::json>& rows) {
   os << std::left << std::setw(24) << "path" << std::setw(12) << "tracker" << std::right
      << std::setw(8) << "rmsCT" << std::setw(8) << "maxCT" << std::setw(8) << "rmsHd"
      << std::setw(7) << "T/T*" << std::setw(7) << "T/Tref" << std::setw(6) << "flips"
-     << std::setw(8) << "travel" << std::setw(8) << "slip" << std::setw(6) << "viol"
+     << std::setw(8) << "travel" << std::setw(8) << "slip" << std::setw(6) << "util"
+     << std::setw(6) << "viol"
      << std::setw(6) << "sAcc" << std::setw(7) << "clamp" << std::setw(7) << "nSolv"
      << std::setw(8) << "p50" << std::setw(8) << "p99" << std::setw(8) << "max" << std::setw(5)
      << "fb" << std::setw(6) << "iter" << std::setw(5) << "fin" << "\n";
   os << std::left << std::setw(24) << "" << std::setw(12) << "" << std::right << std::setw(8)
      << "mm" << std::setw(8) << "mm" << std::setw(8) << "deg" << std::setw(7) << ""
      << std::setw(7) << "" << std::setw(6) << "" << std::setw(8) << "rad" << std::setw(8)
-     << "mm/s" << std::setw(6) << "" << std::setw(6) << "" << std::setw(7) << "%"
+     << "mm/s" << std::setw(6) << "" << std::setw(6) << "" << std::setw(6) << ""
+     << std::setw(7) << "%"
      << std::setw(7) << "" << std::setw(8) << "us" << std::setw(8) << "us" << std::setw(8)
      << "us" << "\n";
   for (const auto& r : rows) {
@@ -139,6 +158,7 @@ void printTable(const std::vector<nlohmann::json>& rows) {
        << fixed(r["reference_ratio"].get<double>(), 3) << std::setw(6) << r["flips"].get<long>()
        << std::setw(8) << fixed(r["steering_travel"].get<double>(), 2) << std::setw(8)
        << fixed(r["mean_slip"].get<double>() * 1e3, 2) << std::setw(6)
+       << fixed(r["friction_utilization_max"].get<double>(), 2) << std::setw(6)
        << r["limit_violations"].get<long>() << std::setw(6)
        << r["violations"]["steer_accel"].get<long>() << std::setw(7)
        << fixed(r["clamped_share"].get<double>() * 100.0, 2) << std::setw(7)
@@ -178,22 +198,32 @@ nlohmann::json checkGoals(const std::vector<nlohmann::json>& rows) {
     }
     if (n > 0) goals[name] = {{"met", misses.empty()}, {"missed_on", misses}};
   };
-  goal("ipopt_zero_violations", "ipopt",
-       [](const nlohmann::json& r) { return r["limit_violations"].get<long>() == 0; });
-  // A run that does not end within the finish tolerance is a failed run.
+  // Issue 10's goals, on every analytic and planned path, for both optimizing trackers.
   for (const char* t : {"ipopt", "nlopt"}) {
-    goal(std::string(t) + "_all_finished", t,
+    const std::string n = t;
+    goal(n + "_zero_violations", t,
+         [](const nlohmann::json& r) { return r["limit_violations"].get<long>() == 0; });
+    // A run that does not end within the finish tolerance is a failed run.
+    goal(n + "_all_finished", t,
          [](const nlohmann::json& r) { return r["finished"].get<bool>(); });
     // The final clamp should be a safety net, not the controller.
-    goal(std::string(t) + "_clamped_share_at_most_1pct", t,
+    goal(n + "_clamped_share_at_most_1pct", t,
          [](const nlohmann::json& r) { return r["clamped_share"].get<double>() <= 0.01; });
+    goal(n + "_rms_cross_track_below_1cm", t,
+         [](const nlohmann::json& r) { return r["rms_cross_track"].get<double>() < 0.01; });
+    goal(n + "_max_cross_track_below_3cm", t,
+         [](const nlohmann::json& r) { return r["max_cross_track"].get<double>() < 0.03; });
+    goal(n + "_friction_utilization_at_most_1", t, [](const nlohmann::json& r) {
+      return r["friction_utilization_max"].get<double>() <= 1.0;
+    });
+    for (const char* base : {"direct", "swerve"}) {
+      const std::string b = base;
+      goal(n + "_better_rms_cross_track_than_" + b, t, [&, b](const nlohmann::json& r) {
+        const auto* o = find(r["path"].get<std::string>(), b);
+        return !o || r["rms_cross_track"].get<double>() < (*o)["rms_cross_track"].get<double>();
+      });
+    }
   }
-  goal(
-      "ipopt_rms_cross_track_below_1cm", "ipopt",
-      [](const nlohmann::json& r) { return r["rms_cross_track"].get<double>() < 0.01; }, true);
-  goal(
-      "ipopt_max_cross_track_below_3cm", "ipopt",
-      [](const nlohmann::json& r) { return r["max_cross_track"].get<double>() < 0.03; }, true);
   goal(
       "ipopt_completion_within_1.10", "ipopt",
       [](const nlohmann::json& r) {
@@ -202,10 +232,6 @@ nlohmann::json checkGoals(const std::vector<nlohmann::json>& rows) {
       true);
   for (const char* base : {"direct", "swerve"}) {
     const std::string b = base;
-    goal("ipopt_better_rms_cross_track_than_" + b, "ipopt", [&](const nlohmann::json& r) {
-      const auto* o = find(r["path"].get<std::string>(), b);
-      return !o || r["rms_cross_track"].get<double>() < (*o)["rms_cross_track"].get<double>();
-    }, true);
     goal("ipopt_less_steering_travel_than_" + b, "ipopt", [&](const nlohmann::json& r) {
       const auto* o = find(r["path"].get<std::string>(), b);
       return !o || r["steering_travel"].get<double>() < (*o)["steering_travel"].get<double>();
@@ -261,7 +287,7 @@ int runBench(const BenchArgs& a) {
   const int jobs = std::min<int>(a.jobs, static_cast<int>(cases.size()));
   if (jobs <= 1) {
     for (std::size_t i = 0; i < cases.size(); ++i) {
-      rows[i] = runCase(suite[cases[i].path], cases[i].tracker, config, act, a.seed);
+      rows[i] = runCase(suite[cases[i].path], cases[i].tracker, robot, config, act, a.plant, a.seed, a.runs);
       progress(i);
     }
   } else {
@@ -283,7 +309,7 @@ int runBench(const BenchArgs& a) {
           std::string line;
           try {
             line = std::to_string(i) + " " +
-                   runCase(suite[cases[i].path], cases[i].tracker, config, act, a.seed).dump() +
+                   runCase(suite[cases[i].path], cases[i].tracker, robot, config, act, a.plant, a.seed, a.runs).dump() +
                    "\n";
           } catch (const std::exception&) {
             status = 1;
@@ -348,6 +374,7 @@ int runBench(const BenchArgs& a) {
     nlohmann::json j;
     j["config"] = limitsJson(config);
     j["config"]["actuators"] = a.actuators;
+    j["config"].update(plantJson(a.plant));
     j["config"]["seed"] = a.seed;
     j["config"]["horizon"] = config.solver.horizon;
     j["cases"] = got;
@@ -355,7 +382,8 @@ int runBench(const BenchArgs& a) {
     std::cout << j.dump(2) << "\n";
   } else {
     std::ostringstream os;
-    os << "bench track: " << got.size() << " runs, " << a.actuators << " actuators, seed "
+    os << "bench track: " << got.size() << " runs, " << a.plant.plant << " plant, "
+       << a.plant.sensors << " sensors, " << a.actuators << " actuators, seed "
        << a.seed << ", robot " << robot.name << " L " << config.geometry.L() << " m W " << config.geometry.W()
        << " m, v_max " << config.limits.v_max << " m/s, mu " << config.limits.mu
        << ", steer rate " << config.limits.steer_rate_max << " rad/s, dt " << config.dt
@@ -377,9 +405,9 @@ int runBench(const BenchArgs& a) {
 void addBenchTrackCommand(CLI::App& bench, int& exit_code) {
   CLI::App* sub = bench.add_subcommand(
       "track",
-      "Every tracker on the analytic path suite and on paths planned on the maps (plan_*) in "
-      "the simulator: RMS/max cross-track, RMS heading, completion over the time-optimal bound "
-      "(T/T*, full limits) and over the reference (T/Tref), flips, steering travel, slip, limit "
+      "Every tracker on the analytic path suite and on paths planned on the maps (plan_*) on a "
+      "plant (default MuJoCo, default sensors): RMS/max cross-track, RMS heading, completion over the time-optimal bound "
+      "(T/T*, full limits) and over the reference (T/Tref), flips, steering travel, slip, tyre friction utilization (util, MuJoCo), limit "
       "violations by the independent audit (sAcc: steering acceleration), the share of solver "
       "steps the final clamp changed, solver step time p50/p99/max over the nSolv steps that "
       "ran the solver, fallbacks, mean solver iterations, finished within the tolerance; then "
@@ -392,8 +420,9 @@ void addBenchTrackCommand(CLI::App& bench, int& exit_code) {
   sub->add_option("--actuators", a->actuators, "ideal or default")
       ->check(CLI::IsMember({"ideal", "default"}))
       ->capture_default_str();
-  sub->add_option("--seed", a->seed, "seed of the random paths and the actuator noise")
+  sub->add_option("--seed", a->seed, "seed of the random paths, the actuator and sensor noise")
       ->capture_default_str();
+  addPlantOptions(sub, a->plant);
   sub->add_option("--random", a->random, "number of seeded random paths")->capture_default_str();
   sub->add_option("--jobs", a->jobs, "worker processes (fork)")->capture_default_str();
   sub->add_option("--planned", a->planned,
@@ -403,6 +432,9 @@ void addBenchTrackCommand(CLI::App& bench, int& exit_code) {
   sub->add_option("--scenario-file", a->scenario_file, "scenarios YAML")->capture_default_str();
   sub->add_option("--shared-maps", a->shared_maps, "folder that 'shared:' maps are relative to")
       ->capture_default_str();
+  sub->add_option("--runs", a->runs,
+                  "write each case's run folder (trajectory.csv, measurements.csv, "
+                  "commands.csv, summary.json) as RUNS/<path>_<tracker>/");
   sub->add_flag("--json", a->json, "one JSON document on stdout");
   sub->callback([a, &exit_code]() { exit_code = runBench(*a); });
 }

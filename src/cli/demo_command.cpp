@@ -1,7 +1,8 @@
 // `fourws demo`: the main job on the bundled default. The paper robot (robots/paper.yaml) on a
 // bundled project map with narrow passages and turns (scenario warehouse_aisles of
-// maps/scenarios.yaml: 1.1 m aisles between racks, too narrow to turn in): plan with OMPL, time the path, track it with the Ipopt tracker in the
-// simulator (default actuators with noise), and write a report folder.
+// maps/scenarios.yaml: 1.1 m aisles between racks, too narrow to turn in): plan with OMPL, time
+// the path, track it with the Ipopt tracker on the MuJoCo plant (default actuators and sensors),
+// and write a report folder with plots and an animation.
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -19,6 +20,7 @@
 #include "fourws/maps/scenarios.hpp"
 #include "fourws/plan_and_track/plan_and_track.hpp"
 #include "fourws/saturation.hpp"
+#include "plant_options.hpp"
 #include "progress_line.hpp"
 #include "run_folder.hpp"
 #include "track_run.hpp"
@@ -38,7 +40,8 @@ struct DemoArgs {
   std::string planner = planning::toString(planning::PlanRequest{}.planner);  // the library default
   double time = 1.0;
   std::uint32_t seed = 1;
-  bool quiet = false, no_plot = false;
+  bool quiet = false, no_plot = false, no_animation = false;
+  PlantArgs plant;
 };
 
 std::string fixed(double v, int digits) {
@@ -97,6 +100,12 @@ int runDemo(const DemoArgs& a) {
   rq.plan.seed = a.seed;
   rq.tracker = tracking::parseTrackerKind(a.tracker);
   rq.sim_seed = a.seed;
+  try {
+    rq.plant = config::parsePlantKind(a.plant.plant);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("--plant: ") + e.what());
+  }
+  rq.sensors = sensorsFromArgs(a.plant);
   ProgressLine bar("demo: tracking", a.quiet);
   rq.on_progress = [&bar](double f) { bar.update(f); };
   const PlanAndTrackResult r = pt.planAndSimulate(rq);
@@ -117,6 +126,7 @@ int runDemo(const DemoArgs& a) {
   summary["status"] = toString(r.status);
   summary["message"] = r.message;
   summary["tracker"] = a.tracker;
+  summary.update(plantJson(a.plant));
   summary["path"] = path_csv.string();
   summary["seed"] = a.seed;
   summary["plan"] = {{"status", planning::toString(r.plan.status)},
@@ -147,6 +157,18 @@ int runDemo(const DemoArgs& a) {
     if (r.reference) plots = runPlotScript("plot_run.py", "\"" + dir.string() + "\"") && plots;
     if (!plots) std::cerr << "fourws demo: a plot failed; the CSVs and summary are written\n";
   }
+  bool animation = plots && r.reference && !a.no_animation;
+  if (animation) {
+    std::ostringstream args;
+    args << "\"" << dir.string() << "\" --map \"" << sc->map_yaml.string() << "\" --length "
+         << robot.footprint.length() << " --width " << robot.footprint.width() << " --L "
+         << robot.geometry.L() << " --W " << robot.geometry.W();
+    animation = runPlotScript("animate_run.py", args.str());
+    if (!animation) {
+      std::cerr << "fourws demo: the animation (scripts/animate_run.py) failed\n";
+      plots = false;
+    }
+  }
 
   // report.md: what a person reads first.
   const auto& m = r.run.metrics;
@@ -171,8 +193,14 @@ int runDemo(const DemoArgs& a) {
      << " cm | " << r.plan.path.size() << " |\n\n";
   if (plots) md << "![map, path and footprints](plan.png)\n\n";
   if (r.reference) {
-    md << "## Tracking (" << a.tracker << " tracker, default actuators with noise, seed " << a.seed
-       << ")\n\n"
+    md << "## Tracking (" << a.tracker << " tracker on the " << a.plant.plant << " plant, "
+       << "default actuators, " << a.plant.sensors << " sensors, seed " << a.seed << ")\n\n"
+       << (a.plant.plant == "mujoco"
+               ? "The robot is a MuJoCo rigid-body model generated from the robot file (mass, "
+                 "servos, tyres on a floor); the tracker sees measurements, not the truth "
+                 "(docs/plant.md).\n\n"
+               : "The robot is the kinematic simulator, the tracker's own model "
+                 "(docs/plant.md).\n\n")
        << "| metric | value |\n|---|---|\n"
        << "| finished | " << (m.finished ? "yes" : "no") << " |\n"
        << "| completion time / time-optimal bound (full limits) | " << fixed(m.completion_time, 2)
@@ -191,16 +219,25 @@ int runDemo(const DemoArgs& a) {
        << "| flips / re-steering stops | " << m.flips << " / " << m.resteers << " |\n"
        << "| steering travel | " << fixed(m.steering_travel, 2) << " rad |\n"
        << "| mean slip residual | " << fixed(m.mean_slip * 1e3, 2) << " mm/s |\n"
+       << "| tyre friction utilization max / p99 | " << fixed(m.friction_utilization_max, 3)
+       << " / " << fixed(m.friction_utilization_p99, 3) << " |\n"
+       << "| tyre slip speed / slip angle max | " << fixed(m.slip_speed_max * 1e3, 1)
+       << " mm/s / " << fixed(radToDeg(m.slip_angle_max), 2) << " deg |\n"
+       << "| measured pose error RMS / max (what the sensors told the tracker) | "
+       << fixed(m.rms_pose_error * 1e3, 2) << " mm / " << fixed(m.max_pose_error * 1e3, 2)
+       << " mm |\n"
        << "| solver time per step p50 / p99 / max | " << fixed(m.solve_p50 * 1e3, 2) << " / "
        << fixed(m.solve_p99 * 1e3, 2) << " / " << fixed(m.solve_max * 1e3, 2) << " ms over "
        << m.solver_steps << " solver steps |\n"
        << "| fallbacks | " << m.fallbacks << " |\n\n";
     if (plots) md << "![driven trajectory over the reference, steering angles, wheel speeds](run.png)\n\n";
+    if (animation)
+      md << "![animation: footprint, wheels at their steering angles, ICR, path](run.gif)\n\n";
   }
-  md << "## Files\n\n`path.csv` (the planned path), `trajectory.csv` (the simulated robot), "
-        "`commands.csv` (the wheel commands sent), `summary.json` (all figures above and the "
-        "robot's limits)"
-     << (plots ? ", `plan.png`, `run.png`" : "") << ".\n\n"
+  md << "## Files\n\n`path.csv` (the planned path), `trajectory.csv` (the simulated robot's "
+        "true state), `measurements.csv` (what the tracker was given), `commands.csv` (the "
+        "wheel commands sent), `summary.json` (all figures above and the robot's limits)"
+     << (plots ? ", `plan.png`, `run.png`" : "") << (animation ? ", `run.gif`" : "") << ".\n\n"
      << "## The maneuver algorithm on the seed paper's Table 2 ICRs\n\n"
      << "Constrained algorithm, anticlockwise, V = 0.3 m/s, saturated to the robot's limits:\n\n"
      << table2Markdown(robot);
@@ -213,7 +250,8 @@ int runDemo(const DemoArgs& a) {
               << ", " << fixed(r.plan.length, 2) << " m in " << fixed(r.plan.total_time * 1e3, 0)
               << " ms, min clearance " << fixed(r.plan.min_clearance * 100, 1) << " cm\n";
     if (r.reference)
-      std::cout << "  track: " << a.tracker << ", " << (m.finished ? "finished" : "NOT finished")
+      std::cout << "  track: " << a.tracker << " on " << a.plant.plant << ", "
+                << (m.finished ? "finished" : "NOT finished")
                 << " in " << fixed(m.completion_time, 2) << " s (bound " << fixed(m.time_bound, 2)
                 << " s), cross-track RMS " << fixed(m.rms_cross_track * 1e3, 2) << " mm, max "
                 << fixed(m.max_cross_track * 1e3, 2) << " mm, " << m.limit_violations
@@ -230,7 +268,7 @@ void addDemoCommand(CLI::App& app, int& exit_code) {
   CLI::App* sub = app.add_subcommand(
       "demo",
       "The main job on the bundled default: the paper robot in a bundled warehouse with narrow "
-      "aisles and turns; plan (OMPL), track (Ipopt) in the simulator, write a report folder.");
+      "aisles and turns; plan (OMPL), track (Ipopt) on the MuJoCo plant, write a report folder.");
   auto a = std::make_shared<DemoArgs>();
   sub->add_option("--out", a->out, "report folder")->capture_default_str();
   sub->add_option("--scenario", a->scenario, "scenario name in --scenarios")->capture_default_str();
@@ -246,7 +284,9 @@ void addDemoCommand(CLI::App& app, int& exit_code) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   sub->add_flag("--quiet", a->quiet, "no summary on stdout");
-  sub->add_flag("--no-plot", a->no_plot, "skip the PNG plots");
+  addPlantOptions(sub, a->plant);
+  sub->add_flag("--no-plot", a->no_plot, "skip the PNG plots and the animation");
+  sub->add_flag("--no-animation", a->no_animation, "skip run.gif");
   sub->callback([a, &exit_code] { exit_code = runDemo(*a); });
 }
 

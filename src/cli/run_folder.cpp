@@ -33,6 +33,10 @@ void writeRunFolder(const std::filesystem::path& dir, const eval::TrackingRun& r
     std::ofstream f = openForWrite(dir / "commands.csv");
     eval::writeCommandsCsv(f, run);
   }
+  {
+    std::ofstream f = openForWrite(dir / "measurements.csv");
+    eval::writeMeasurementsCsv(f, run);
+  }
   std::ofstream f = openForWrite(dir / "summary.json");
   f << summary.dump(2) << "\n";
 }

@@ -20,6 +20,7 @@
 #include "fourws/eval/closed_loop.hpp"
 #include "fourws/io/recorded_path.hpp"
 #include "fourws/tracking/reference_trajectory.hpp"
+#include "plant_options.hpp"
 #include "progress_line.hpp"
 #include "run_folder.hpp"
 #include "track_run.hpp"
@@ -79,6 +80,12 @@ nlohmann::json metricsJson(const eval::RunMetrics& m) {
           {"flips", m.flips},
           {"steering_travel", m.steering_travel},
           {"mean_slip", m.mean_slip},
+          {"friction_utilization_max", m.friction_utilization_max},
+          {"friction_utilization_p99", m.friction_utilization_p99},
+          {"slip_speed_max", m.slip_speed_max},
+          {"slip_angle_max", m.slip_angle_max},
+          {"rms_pose_error", m.rms_pose_error},
+          {"max_pose_error", m.max_pose_error},
           {"limit_violations", m.limit_violations},
           {"violations", audit["violations"]},
           {"violation_worst_excess", audit["worst_excess"]},
@@ -118,6 +125,7 @@ namespace {
 struct TrackArgs {
   std::string path, tracker = "ipopt", actuators = "default", out, start, robot;
   std::uint64_t seed = 0;
+  PlantArgs plant;
   std::optional<double> dt;  // default: the robot's tracker.dt (0.02 s for the paper robot)
   bool json = false, quiet = false, no_plot = false, strict_columns = false;
 };
@@ -140,6 +148,8 @@ int runTrack(const TrackArgs& a) {
   eval::RunOptions opt;
   opt.actuators = act;
   opt.seed = a.seed;
+  opt.sensors = sensorsFromArgs(a.plant);
+  const std::unique_ptr<sim::Plant> plant = makeRunPlant(a.plant, robot, act, a.seed);
   if (!a.start.empty()) opt.start = parsePose(a.start, "--start");
   std::optional<tracking::ReferenceTrajectory> ref;
   try {
@@ -153,7 +163,7 @@ int runTrack(const TrackArgs& a) {
   auto tracker = tracking::makeTracker(kind, config, *ref);
   ProgressLine bar("track", a.quiet || a.json);
   opt.on_progress = [&bar](double f) { bar.update(f); };
-  const eval::TrackingRun run = eval::runTracking(*tracker, *ref, config, opt);
+  const eval::TrackingRun run = eval::runTracking(*tracker, *ref, config, *plant, opt);
   bar.clear();
 
   const std::filesystem::path dir(a.out);
@@ -161,6 +171,7 @@ int runTrack(const TrackArgs& a) {
   summary["tracker"] = a.tracker;
   summary["path"] = a.path;
   summary["actuators"] = a.actuators;
+  summary.update(plantJson(a.plant));
   summary["robot"] = robot.name;
   summary["robot_file"] = a.robot.empty() ? std::string("(paper robot, built in)") : a.robot;
   summary["seed"] = a.seed;
@@ -184,8 +195,8 @@ int runTrack(const TrackArgs& a) {
   } else if (!a.quiet) {
     std::ostringstream os;
     os.precision(4);
-    os << a.tracker << " on " << a.path << " (" << a.actuators << " actuators, seed " << a.seed
-       << "): "
+    os << a.tracker << " on " << a.path << " (" << a.plant.plant << " plant, " << a.actuators
+       << " actuators, " << a.plant.sensors << " sensors, seed " << a.seed << "): "
        << (m.finished ? "finished"
                       : m.tracker_finished ? "NOT finished (gave up away from the end)"
                                            : "NOT finished (time limit)")
@@ -200,7 +211,13 @@ int runTrack(const TrackArgs& a) {
        << " solver steps (" << m.clamped_converged << " converged; max change "
        << m.clamp_max_delta_change << " rad, " << m.clamp_max_speed_change << " m/s)\n"
        << "fallbacks " << m.fallbacks << ", flips " << m.flips << ", steering travel "
-       << m.steering_travel << " rad\n"
+       << m.steering_travel << " rad\n";
+    if (a.plant.plant == "mujoco")
+      os << "tyres: friction utilization max " << m.friction_utilization_max << ", p99 "
+         << m.friction_utilization_p99 << "; slip speed max " << m.slip_speed_max * 1e3
+         << " mm/s, slip angle max " << m.slip_angle_max * 180.0 / kPi << " deg\n";
+    os << "measured pose error RMS " << m.rms_pose_error * 1e3 << " mm, max "
+       << m.max_pose_error * 1e3 << " mm\n"
        << "solver step time p50 " << m.solve_p50 * 1e6 << " us, p99 " << m.solve_p99 * 1e6
        << " us, max " << m.solve_max * 1e6 << " us over " << m.solver_steps << " steps\n"
        << "run folder: " << a.out << "\n";
@@ -214,9 +231,10 @@ int runTrack(const TrackArgs& a) {
 void addTrackCommand(CLI::App& app, int& exit_code) {
   CLI::App* sub = app.add_subcommand(
       "track",
-      "Track a path (CSV x,y,yaw[,t]) with the simulated paper robot and write the run folder: "
-      "trajectory.csv, commands.csv, summary.json, run.png. Exit 1 when the run does not "
-      "finish.");
+      "Track a path (CSV x,y,yaw[,t]) with the simulated robot (default: the paper robot on "
+      "the MuJoCo plant, default sensors) and write the run folder: trajectory.csv (the true "
+      "state), measurements.csv (what the tracker saw), commands.csv, summary.json, run.png. "
+      "Exit 1 when the run does not finish.");
   auto a = std::make_shared<TrackArgs>();
   sub->add_option("--path", a->path, "path CSV: x,y,yaw (m, m, rad), optional t (s)")->required();
   sub->add_option("--tracker", a->tracker,
@@ -227,7 +245,8 @@ void addTrackCommand(CLI::App& app, int& exit_code) {
   sub->add_option("--actuators", a->actuators, "actuator preset: ideal or default")
       ->check(CLI::IsMember({"ideal", "default"}))
       ->capture_default_str();
-  sub->add_option("--seed", a->seed, "seed of the actuator noise")->capture_default_str();
+  sub->add_option("--seed", a->seed, "seed of the actuator and sensor noise")->capture_default_str();
+  addPlantOptions(sub, a->plant);
   sub->add_option("--dt", a->dt, "control period, s (default: the robot's, 0.02 s for the paper robot)");
   sub->add_option("--robot", a->robot, kRobotHelp);
   sub->add_option("--start", a->start, "start pose x,y,yaw (default: the path's first pose)");

@@ -34,44 +34,98 @@ TrackerInput measuredInput(const sim::SimState& st, double t) {
   return in;
 }
 
+bool clampChanged(const TrackerOutput& out) {
+  if (!out.limited) return false;
+  for (std::size_t i = 0; i < kWheels; ++i)
+    if (std::abs(out.commands.delta[i] - out.unclamped.delta[i]) > 1e-6 ||
+        std::abs(out.commands.V[i] - out.unclamped.V[i]) > 1e-6)
+      return true;
+  return false;
+}
+
+tracking::PoseEstimatorOptions estimatorFor(const sim::SensorOptions& sensors) {
+  tracking::PoseEstimatorOptions o;
+  const bool noisy = sensors.pose_noise_xy > 0.0 || sensors.pose_noise_yaw > 0.0;
+  o.fix_gain = noisy ? kNoisyFixGain : 1.0;
+  // Enough odometry for the latency (fixes come every control step).
+  o.history_steps = 32;
+  return o;
+}
+
 TrackingRun runTracking(Tracker& tracker, const ReferenceTrajectory& reference,
                         const TrackerConfig& config, const RunOptions& options) {
   config.validate();
-  const Pose2 start = options.start.value_or(reference.nodes().front());
   sim::SimulatorOptions so;
   so.internal_dt = options.internal_dt;
   so.seed = options.seed;
-  sim::Simulator sim(config.geometry, options.actuators, so, start, options.start_delta);
+  sim::KinematicPlant plant(config.geometry, options.actuators, so,
+                            options.start.value_or(reference.nodes().front()),
+                            options.start_delta);
+  return runTracking(tracker, reference, config, plant, options);
+}
+
+TrackingRun runTracking(Tracker& tracker, const ReferenceTrajectory& reference,
+                        const TrackerConfig& config, sim::Plant& plant,
+                        const RunOptions& options) {
+  config.validate();
+  const Pose2 start = options.start.value_or(reference.nodes().front());
+  plant.reset(start, options.start_delta);
+  sim::Sensors sensors(config.geometry, options.sensors, options.seed);
+  tracking::PoseEstimator estimator(config.geometry,
+                                    options.estimator.value_or(estimatorFor(options.sensors)));
+  double last_fix_t = -1.0;
   const double dt = config.dt;
   const double limit =
       options.time_limit > 0.0 ? options.time_limit : 2.0 * reference.duration() + 10.0;
   PathProgress progress(reference.nodes(), config.geometry.p());
+  PathProgress measured_progress(reference.nodes(), config.geometry.p());
 
   TrackingRun run;
   run.samples.reserve(static_cast<std::size_t>(limit / dt) + 16);
-  CommandStreamAuditor auditor(config.geometry, config.limits, dt, options.start_delta);
+  // The audit's "previous commands" before the first one: the steering angles the tracker
+  // measured at rest (what it starts from; with ideal sensors options.start_delta).
+  std::optional<CommandStreamAuditor> auditor;
   bool finished = false;
   std::size_t completion = 0;
   double stop_until = 0.0;
   for (long k = 0;; ++k) {
-    const sim::SimState& st = sim.state();
+    const sim::PlantState& st = plant.state();
     const double t = static_cast<double>(k) * dt;
     if (!finished && t >= limit) break;
     RunSample s;
     s.t = t;
     s.pose = st.pose;
     s.twist = st.twist;
-    const TrackerInput in = measuredInput(st, t);
-    s.delta = in.delta;
-    s.V = in.V;
-    s.result = tracker.step(in, s.output);
+    s.contact = st.contact;
+    for (std::size_t i = 0; i < kWheels; ++i) {
+      s.delta[i] = st.wheels[i].delta;
+      s.V[i] = st.wheels[i].V;
+    }
+    const sim::Measurement& meas = sensors.measure(st);
+    const bool new_fix = meas.pose_fix_t > last_fix_t;
+    last_fix_t = std::max(last_fix_t, meas.pose_fix_t);
+    // The fix's time on the control clock (the plant's clock accumulates rounding).
+    const double fix_t = t - (meas.t - meas.pose_fix_t);
+    s.measured.t = t;
+    s.measured.pose = estimator.update(t, meas.delta, meas.V, new_fix ? &meas.pose_fix : nullptr,
+                                       fix_t);
+    s.measured.delta = meas.delta;
+    s.measured.delta_rate = meas.delta_rate;
+    s.measured.V = meas.V;
+    s.measured_twist = meas.odometry;
+    s.measured_slip = meas.odometry_residual;
+    const PathProgress::Projection mp = measured_progress.update(s.measured.pose);
+    s.measured_cross_track = mp.distance;
+    s.measured_heading_error = mp.heading_error;
+    s.result = tracker.step(s.measured, s.output);
     s.solve_seconds = s.output.step_seconds;
     const PathProgress::Projection pr = progress.update(st.pose);
     s.cross_track = pr.distance;
     s.heading_error = pr.heading_error;
-    s.audit = auditor.next(s.output.commands.delta, s.output.commands.V, s.delta);
-    sim.step(s.output.commands, dt);
-    s.slip = sim.state().slip_residual;
+    if (!auditor) auditor.emplace(config.geometry, config.limits, dt, s.measured.delta);
+    s.audit = auditor->next(s.output.commands.delta, s.output.commands.V, s.measured.delta);
+    plant.step(s.output.commands, dt);
+    s.slip = sim::wheelSlipResidual(plant, config.geometry);
     run.samples.push_back(s);
     if (options.on_progress)
       options.on_progress(std::min(0.999, t / std::max(reference.duration(), dt)));
@@ -84,7 +138,7 @@ TrackingRun runTracking(Tracker& tracker, const ReferenceTrajectory& reference,
       // Stopped: zero commands and the wheels at rest (within the speed noise).
       bool still = true;
       for (std::size_t i = 0; i < kWheels; ++i)
-        still = still && s.output.commands.V[i] == 0.0 && std::abs(sim.state().wheels[i].V) < 0.02;
+        still = still && s.output.commands.V[i] == 0.0 && std::abs(plant.state().wheels[i].V) < 0.02;
       if (still || t >= stop_until) break;
     }
   }
@@ -103,7 +157,7 @@ TrackingRun runTracking(Tracker& tracker, const ReferenceTrajectory& reference,
   outcome.finished = finished &&
                      outcome.finish_position_error <= config.finish_position_tolerance &&
                      outcome.finish_heading_error <= config.finish_heading_tolerance;
-  const Pose2& fin = sim.state().pose;
+  const Pose2& fin = plant.state().pose;
   outcome.final_position_error = std::hypot(fin.x - end.x, fin.y - end.y);
   outcome.time_bound = timeOptimalBound(reference, config, options.start_delta);
   run.metrics = computeMetrics(run.samples, outcome, reference, tracker.stats());
@@ -137,8 +191,10 @@ RunMetrics computeMetrics(const std::vector<RunSample>& samples, const RunOutcom
       m.reference_duration > 0.0 ? m.completion_time / m.reference_duration : 0.0;
   double sum_ct = 0.0, sum_h = 0.0, sum_slip = 0.0;
   long sum_iter = 0;
-  std::vector<double> times;
+  std::vector<double> times, utilization;
   times.reserve(samples.size());
+  utilization.reserve(samples.size());
+  double sum_pose_err = 0.0;
   PerWheel<double> last_sign{};
   for (std::size_t k = 0; k < samples.size(); ++k) {
     const RunSample& s = samples[k];
@@ -149,15 +205,29 @@ RunMetrics computeMetrics(const std::vector<RunSample>& samples, const RunOutcom
       ++m.steps;
     }
     sum_slip += s.slip;
+    double step_util = 0.0;
+    for (const sim::WheelContact& c : s.contact) {
+      step_util = std::max(step_util, c.utilization);
+      if (c.in_contact) {
+        m.slip_speed_max = std::max(m.slip_speed_max, std::abs(c.slip_speed));
+        m.slip_angle_max = std::max(m.slip_angle_max, std::abs(c.slip_angle));
+      }
+    }
+    utilization.push_back(step_util);
+    m.friction_utilization_max = std::max(m.friction_utilization_max, step_util);
+    const double pe = std::hypot(s.measured.pose.x - s.pose.x, s.measured.pose.y - s.pose.y);
+    sum_pose_err += pe * pe;
+    m.max_pose_error = std::max(m.max_pose_error, pe);
     m.step_max = std::max(m.step_max, s.solve_seconds);
     m.audit.add(s.audit);
-    m.clamped_all_steps += s.output.limited;
+    const bool clamped = clampChanged(s.output);
+    m.clamped_all_steps += clamped;
     if (s.output.solver_ran) {
       ++m.solver_steps;
       times.push_back(s.solve_seconds);
       sum_iter += s.output.iterations;
       m.max_iterations = std::max<long>(m.max_iterations, s.output.iterations);
-      if (s.output.limited) {
+      if (clamped) {
         ++m.clamped_steps;
         m.clamped_converged += s.result == TrackerStatus::Working;
         for (std::size_t i = 0; i < kWheels; ++i) {
@@ -184,6 +254,8 @@ RunMetrics computeMetrics(const std::vector<RunSample>& samples, const RunOutcom
   m.rms_cross_track = std::sqrt(sum_ct / n);
   m.rms_heading = std::sqrt(sum_h / n);
   m.mean_slip = sum_slip / static_cast<double>(samples.size());
+  m.friction_utilization_p99 = quantile(utilization, 0.99);
+  m.rms_pose_error = std::sqrt(sum_pose_err / static_cast<double>(samples.size()));
   if (m.solver_steps > 0) {
     const double ns = static_cast<double>(m.solver_steps);
     m.mean_iterations = static_cast<double>(sum_iter) / ns;

@@ -7,13 +7,15 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
 #include "fourws/angles.hpp"
 #include "fourws/sim/random.hpp"
-#include "fourws/sim/simulator.hpp"
+#include "fourws/sim/plant.hpp"
 #include "fourws/tracking/reference_trajectory.hpp"
+#include "fourws/eval/closed_loop.hpp"
 #include "fourws/eval/suite_paths.hpp"
 
 namespace fourws::eval {
@@ -63,6 +65,7 @@ void checkOptions(const SoakOptions& o) {
     }
   if (o.warmup_episodes < 0) throw std::invalid_argument("warmup_episodes: must be >= 0");
   o.robot.validate();
+  o.sensors.validate();
 }
 
 // One episode of the soak (SoakOptions): adds its steps and findings to `res`.
@@ -85,19 +88,24 @@ void runEpisode(const SoakOptions& o, sim::Random& rng, SoakResult& res) {
   for (auto& d : start_delta)
     d = o.robot.limits.steer_min +
         rng.uniform() * (o.robot.limits.steer_max - o.robot.limits.steer_min);
-  sim::SimulatorOptions so;
-  so.seed = episode_seed;
-  sim::Simulator sim(config.geometry, o.robot.actuators(), so, start, start_delta);
+  const std::unique_ptr<sim::Plant> plant =
+      config::makePlant(o.plant, o.robot, o.robot.actuators(), episode_seed, start, start_delta);
+  sim::Sensors sensors(config.geometry, o.sensors, episode_seed);
+  tracking::PoseEstimator estimator(config.geometry, estimatorFor(o.sensors));
   auto tracker = tracking::makeTracker(o.tracker, config, ref);
 
   const long limit_steps = std::min<long>(
       o.episode_steps_max, static_cast<long>((2.0 * ref.duration() + 10.0) / dt) + 1);
-  CommandStreamAuditor auditor(config.geometry, config.limits, dt, start_delta);
+  // Before the first command the audit starts from the angles the tracker measured at rest.
+  std::optional<CommandStreamAuditor> auditor;
   double off_x = 0.0, off_y = 0.0, off_yaw = 0.0;
   bool finished = false;
   long stop_steps = 0;
   for (long k = 0; k < limit_steps && res.steps < o.steps; ++k) {
-    const sim::SimState& st = sim.state();
+    const sim::Measurement& meas = sensors.measure(plant->state());
+    const Pose2 est = estimator.update(static_cast<double>(k) * dt, meas.delta, meas.V,
+                                       &meas.pose_fix, static_cast<double>(k) * dt -
+                                                           (meas.t - meas.pose_fix_t));
     if (rng.uniform() < o.jump_probability) {
       off_x += o.jump_sigma * rng.normal();
       off_y += o.jump_sigma * rng.normal();
@@ -109,13 +117,13 @@ void runEpisode(const SoakOptions& o, sim::Random& rng, SoakResult& res) {
     }
     tracking::TrackerInput in;
     in.t = static_cast<double>(k) * dt;
-    in.pose = {st.pose.x + off_x + o.pose_noise * rng.normal(),
-               st.pose.y + off_y + o.pose_noise * rng.normal(),
-               wrapToPi(st.pose.yaw + off_yaw + o.pose_noise * rng.normal())};
+    in.pose = {est.x + off_x + o.pose_noise * rng.normal(),
+               est.y + off_y + o.pose_noise * rng.normal(),
+               wrapToPi(est.yaw + off_yaw + o.pose_noise * rng.normal())};
     for (std::size_t i = 0; i < kWheels; ++i) {
-      in.delta[i] = st.wheels[i].delta;
-      in.delta_rate[i] = st.wheels[i].delta_rate + o.rate_noise * rng.normal();
-      in.V[i] = st.wheels[i].V;
+      in.delta[i] = meas.delta[i];
+      in.delta_rate[i] = meas.delta_rate[i] + o.rate_noise * rng.normal();
+      in.V[i] = meas.V[i];
     }
     const bool nan_input = rng.uniform() < o.nan_probability;
     if (nan_input) {
@@ -134,10 +142,11 @@ void runEpisode(const SoakOptions& o, sim::Random& rng, SoakResult& res) {
     res.max_step_seconds = std::max(res.max_step_seconds, secs);
     ++res.steps;
     if (r == tracking::TrackerStatus::ErrorInvalidInput) ++res.invalid_input_results;
-    if (out.limited) ++res.limited_steps;
+    const bool clamped = clampChanged(out);
+    if (clamped) ++res.limited_steps;
     if (out.solver_ran) {
       ++res.solver_steps;
-      if (out.limited) {
+      if (clamped) {
         ++res.clamped_steps;
         res.clamped_converged += r == tracking::TrackerStatus::Working;
         for (std::size_t i = 0; i < kWheels; ++i) {
@@ -161,18 +170,18 @@ void runEpisode(const SoakOptions& o, sim::Random& rng, SoakResult& res) {
       problem(nan_input ? "non-finite command (NaN input)" : "non-finite command");
       break;  // the simulator refuses it; the episode cannot go on
     }
-    // The limits against the actual (simulated) wheel angles, as runTracking audits them.
-    PerWheel<double> actual{};
-    for (std::size_t i = 0; i < kWheels; ++i) actual[i] = st.wheels[i].delta;
-    const CommandAudit c = auditor.next(out.commands.delta, out.commands.V, actual);
+    // The limits against the measured wheel angles (before any NaN was put in), as
+    // runTracking audits them.
+    if (!auditor) auditor.emplace(config.geometry, config.limits, dt, meas.delta);
+    const CommandAudit c = auditor->next(out.commands.delta, out.commands.V, meas.delta);
     if (!c.ok()) problem(std::string(nan_input ? "(NaN input) " : "") + "limit violation: " + describe(c));
     for (std::size_t i = 0; i < kWheels; ++i)
       res.command_fingerprint += std::abs(out.commands.delta[i]) + std::abs(out.commands.V[i]);
-    sim.step(out.commands, dt);
+    plant->step(out.commands, dt);
     if (r == tracking::TrackerStatus::Finished) finished = true;
     if (finished && ++stop_steps > 50) break;  // a second of stop commands, then the next
   }
-  res.audit.merge(auditor.totals());
+  if (auditor) res.audit.merge(auditor->totals());
   res.violations = res.audit.violating_steps;
   res.fallbacks += tracker->stats().fallbacks_shifted + tracker->stats().fallbacks_geometric;
   res.resteers += tracker->stats().resteers;

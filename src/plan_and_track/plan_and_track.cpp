@@ -78,14 +78,19 @@ PlanAndTrackResult PlanAndTrack::planAndSimulate(const PlanAndTrackRequest& requ
   eval::RunOptions opt;
   opt.actuators = request.actuators.value_or(robot_.actuators());
   opt.seed = request.sim_seed;
+  opt.sensors = request.sensors;
   opt.time_limit = request.time_limit;
   opt.on_progress = request.on_progress;
-  result.run = eval::runTracking(*trk, *result.reference, robot_.trackerConfig(), opt);
+  const std::unique_ptr<sim::Plant> plant =
+      config::makePlant(request.plant, robot_, opt.actuators, request.sim_seed);
+  result.run = eval::runTracking(*trk, *result.reference, robot_.trackerConfig(), *plant, opt);
   if (result.run.metrics.finished) {
     result.status = PlanAndTrackStatus::Ok;
   } else {
     result.status = PlanAndTrackStatus::TrackingUnfinished;
-    result.message = "tracking: the time limit ended the run before the end of the path";
+    result.message = result.run.metrics.tracker_finished
+                         ? "tracking: the tracker gave up away from the end of the path"
+                         : "tracking: the time limit ended the run before the end of the path";
   }
   return result;
 }

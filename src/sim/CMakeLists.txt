@@ -11,6 +11,7 @@ add_library(fourws_sim
   dynamics.cpp
   mjcf_model.cpp
   mujoco_plant.cpp
+  sensors.cpp
 )
 add_library(fourws::sim ALIAS fourws_sim)
 set_target_properties(fourws_sim PROPERTIES EXPORT_NAME sim OUTPUT_NAME fourws_sim)

@@ -5,6 +5,7 @@ add_library(fourws_tracking
   tracker_config.cpp
   reference_trajectory.cpp
   path_progress.cpp
+  pose_estimator.cpp
   command_limits.cpp
   step_problem.cpp
   ipopt_step_solver.cpp

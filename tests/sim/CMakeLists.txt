@@ -4,6 +4,7 @@ add_executable(fourws_sim_tests
   test_circle_fit.cpp
   test_zp.cpp
   test_mujoco_plant.cpp
+  test_sensors.cpp
 )
 target_link_libraries(fourws_sim_tests PRIVATE fourws::sim GTest::gtest_main fourws_warnings)
 target_include_directories(fourws_sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)

@@ -111,10 +111,27 @@ TEST(TrackCommand, WritesTheRunFolder) {
   const int code = runCli({"track", "--path", path, "--tracker", "nlopt", "--out", out.string(),
                            "--no-plot", "--quiet", "--seed", "4"});
   EXPECT_EQ(code, fourws::cli::kExitOk);
-  for (const char* f : {"trajectory.csv", "commands.csv", "summary.json"})
+  for (const char* f : {"trajectory.csv", "commands.csv", "measurements.csv", "summary.json"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
   std::ifstream js(out / "summary.json");
   const nlohmann::json j = nlohmann::json::parse(js);
+  // The defaults: the physical plant, seen through the default sensors (cli-and-formats.md).
+  EXPECT_EQ(j["plant"], "mujoco");
+  EXPECT_EQ(j["sensors"], "default");
+  EXPECT_DOUBLE_EQ(j["sensor_model"]["pose_latency"].get<double>(), 0.02);
+  EXPECT_GT(j["metrics"]["friction_utilization_max"].get<double>(), 0.0);
+  EXPECT_GT(j["metrics"]["max_pose_error"].get<double>(), 0.0);
+  {
+    // measurements.csv: the trajectory's columns, then the steering rates.
+    std::ifstream me(out / "measurements.csv"), tj(out / "trajectory.csv");
+    std::string mh, th;
+    std::getline(me, mh);
+    std::getline(tj, th);
+    const std::string state = "t,x,y,yaw,vx,vy,omega,slip,cross_track,heading_error,delta1,delta2,"
+                              "delta3,delta4,V1,V2,V3,V4";
+    EXPECT_EQ(mh, state + ",delta_rate1,delta_rate2,delta_rate3,delta_rate4");
+    EXPECT_EQ(th.rfind(state + ",slip_speed1", 0), 0u);
+  }
   for (const char* k : {"L", "W", "v_max", "mu", "g", "steer_rate_max", "dt"})
     EXPECT_TRUE(j.contains(k)) << k;
   EXPECT_TRUE(j["metrics"]["finished"].get<bool>());
@@ -148,10 +165,14 @@ TEST(TrackCommand, WritesTheRunFolder) {
   // The run's trajectory.csv (t,x,y,yaw and more columns) is itself a timed path to track.
   const fs::path again = d / "again";
   EXPECT_EQ(runCli({"track", "--path", (out / "trajectory.csv").string(), "--tracker", "nlopt",
-                    "--out", again.string(), "--no-plot", "--quiet"}),
+                    "--out", again.string(), "--no-plot", "--quiet", "--plant", "kinematic",
+                    "--sensors", "ideal"}),
             fourws::cli::kExitOk);
   std::ifstream js2(again / "summary.json");
   const nlohmann::json j2 = nlohmann::json::parse(js2);
+  EXPECT_EQ(j2["plant"], "kinematic");
+  EXPECT_EQ(j2["metrics"]["friction_utilization_max"].get<double>(), 0.0);
+  EXPECT_EQ(j2["metrics"]["max_pose_error"].get<double>(), 0.0);
   EXPECT_TRUE(j2["metrics"]["finished"].get<bool>());
   EXPECT_LT(j2["metrics"]["max_cross_track"].get<double>(), 0.01);
   EXPECT_THROW(runCli({"track", "--path", (out / "trajectory.csv").string(), "--strict-columns",
@@ -182,5 +203,9 @@ TEST(TrackCommand, BadInputIsAUsageError) {
   EXPECT_THROW(runCli({"track", "--path", path, "--out", (d / "o").string(), "--no-plot"}),
                std::invalid_argument);
   EXPECT_THROW(runCli({"track", "--path", path, "--tracker", "mpc", "--out", "x"}),
+               CLI::ValidationError);
+  EXPECT_THROW(runCli({"track", "--path", path, "--plant", "gazebo", "--out", "x"}),
+               CLI::ValidationError);
+  EXPECT_THROW(runCli({"track", "--path", path, "--sensors", "perfect", "--out", "x"}),
                CLI::ValidationError);
 }

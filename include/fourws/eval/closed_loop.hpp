@@ -8,16 +8,26 @@
 #include <vector>
 
 #include "fourws/sim/actuator_model.hpp"
+#include "fourws/sim/plant.hpp"
+#include "fourws/sim/sensors.hpp"
 #include "fourws/sim/simulator.hpp"
 #include "fourws/eval/limit_audit.hpp"
+#include "fourws/tracking/pose_estimator.hpp"
 #include "fourws/tracking/tracker.hpp"
 
 namespace fourws::eval {
 
 struct RunOptions {
+  /// The kinematic plant runTracking builds when it is given no plant: its actuators, its
+  /// internal step (s); `seed` seeds it and the sensors.
   sim::ActuatorModel actuators = sim::ActuatorModel::defaults();
   std::uint64_t seed = 0;
-  double internal_dt = 1e-3;       ///< simulator's internal step, s
+  double internal_dt = 1e-3;
+  /// What the tracker sees of the plant (sensors.hpp); ideal: the true state.
+  sim::SensorOptions sensors = sim::SensorOptions::ideal();
+  /// The robot's pose estimate from the sensors' fixes and wheel readings (the tracker's
+  /// in.pose); empty: estimatorFor(sensors).
+  std::optional<tracking::PoseEstimatorOptions> estimator{};
   std::optional<Pose2> start{};    ///< default: the path's first pose
   PerWheel<double> start_delta{};  ///< default: wheels straight
   /// Give up after this long (s); 0: 2 * duration + 10 s.
@@ -33,18 +43,26 @@ struct RunOptions {
 /// One control step of a run.
 struct RunSample {
   double t = 0.0;  ///< time at which the command was computed
-  Pose2 pose;      ///< measured pose at t
-  Twist twist;     ///< measured body twist at t
-  PerWheel<double> delta{};  ///< actual steering angles at t
-  PerWheel<double> V{};      ///< actual wheel speeds at t
+  Pose2 pose;      ///< true pose at t
+  Twist twist;     ///< true body twist at t
+  PerWheel<double> delta{};  ///< actual (true) steering angles at t
+  PerWheel<double> V{};      ///< actual (true) wheel speeds at t
+  /// What the tracker was given at t: the sensors' measurements (sim::Sensors).
+  tracking::TrackerInput measured;
+  Twist measured_twist;         ///< the odometry twist of the measured wheel states
+  double measured_slip = 0.0;   ///< its least-squares residual, m/s
+  double measured_cross_track = 0.0, measured_heading_error = 0.0;  ///< of the measured pose
+  /// Tyre contact at t (all zero on the kinematic plant).
+  PerWheel<sim::WheelContact> contact{};
   tracking::TrackerOutput output;      ///< the command for [t, t + dt]
   tracking::TrackerStatus result = tracking::TrackerStatus::Working;
-  double slip = 0.0;           ///< slip residual over the step, m/s (mean of the sim's value)
+  double slip = 0.0;  ///< slip residual the wheel states force on the body after the step, m/s
   double solve_seconds = 0.0;  ///< wall time of tracking::Tracker::step (output.step_seconds)
   double cross_track = 0.0;    ///< distance to the path, m
   double heading_error = 0.0;  ///< rad
   /// The command against the limits, audited independently of the tracker's clamp
-  /// (limit_audit.hpp), relative to the previous commands sent and the actual angles at t.
+  /// (limit_audit.hpp), relative to the previous commands sent and the measured angles at t
+  /// (what the command was computed from).
   CommandAudit audit;
 };
 
@@ -71,11 +89,19 @@ struct RunMetrics {
   long flips = 0;  ///< sign changes of a wheel's commanded speed (|V| > 0.02 m/s both sides)
   double steering_travel = 0.0;  ///< sum over wheels of the actual steering path, rad
   double mean_slip = 0.0;        ///< m/s
+  /// Tyre figures from a plant with contacts (MuJoCo; 0 on the kinematic plant), over wheels
+  /// and steps until the stop: the largest |tangential| / (mu_ground normal) force and the 99th
+  /// percentile of each step's largest; the largest |longitudinal slip speed| (m/s) and
+  /// |slip angle| (rad) of a wheel in contact.
+  double friction_utilization_max = 0.0, friction_utilization_p99 = 0.0;
+  double slip_speed_max = 0.0, slip_angle_max = 0.0;
+  /// Measurement error the tracker saw: RMS and max of |measured - true| position, m.
+  double rms_pose_error = 0.0, max_pose_error = 0.0;
   /// The independent audit of every command sent (limit_audit.hpp), all steps of the run.
   LimitAudit audit;
   long limit_violations = 0;  ///< audit.violating_steps: steps whose command breaks any limit
   /// The final clamp (tracking::enforceLimits) on the steps that ran the solver: how many it
-  /// changed, of those how many had converged, their share of solver_steps, and the largest
+  /// changed (clampChanged), of those how many had converged, their share of solver_steps, and the largest
   /// change of an angle (rad) and of a wheel speed (m/s). clamped_all_steps also counts the
   /// re-steering and stop commands (which the clamp rate-limits by design).
   long clamped_steps = 0, clamped_converged = 0, clamped_all_steps = 0;
@@ -94,6 +120,11 @@ struct RunMetrics {
   long steps = 0;  ///< control steps until completion
 };
 
+/// Whether the final clamp changed the command by more than solver round-off: an angle by more
+/// than 1e-6 rad or a speed by more than 1e-6 m/s (the limit audit's tolerance). A solver that
+/// converged to within its own tolerance of a bound is not clamped.
+bool clampChanged(const tracking::TrackerOutput& out);
+
 /// What computeMetrics needs besides the samples.
 struct RunOutcome {
   std::size_t completion_index = 0;  ///< the sample of completion (Finished, or the last)
@@ -110,10 +141,22 @@ struct TrackingRun {
 
 /// The tracker's input at time t from the simulator's state (exact measurements).
 tracking::TrackerInput measuredInput(const sim::SimState& state, double t);
+/// The estimator a run uses with `sensors` unless told otherwise: every fix taken as it is
+/// (fix_gain 1) when the fixes carry no noise, else fix_gain kNoisyFixGain.
+tracking::PoseEstimatorOptions estimatorFor(const sim::SensorOptions& sensors);
+/// The gain of estimatorFor for noisy fixes (docs/plant.md "Sensors": how it was chosen).
+inline constexpr double kNoisyFixGain = 0.1;
 
-/// Runs `tracker` on a fresh simulator (config.geometry, options.actuators) from the path's
-/// first pose at rest until it reports Finished (then stops the robot) or the time limit.
-/// @throws std::invalid_argument for invalid options (from the simulator).
+/// Runs `tracker` on `plant` (reset to options.start, or the path's first pose, at rest with
+/// the steering at options.start_delta), seeing it through options.sensors seeded with
+/// options.seed and a tracking::PoseEstimator (options.estimator), until it reports Finished (then stops the robot) or the time limit. The
+/// plant's own actuators and seed stay as built (options.actuators, internal_dt are not used).
+/// @throws std::invalid_argument for invalid options or config (naming the field).
+TrackingRun runTracking(tracking::Tracker& tracker, const tracking::ReferenceTrajectory& reference,
+                        const tracking::TrackerConfig& config, sim::Plant& plant,
+                        const RunOptions& options = {});
+/// The same on a kinematic plant built from config.geometry, options.actuators,
+/// options.internal_dt and options.seed.
 TrackingRun runTracking(tracking::Tracker& tracker, const tracking::ReferenceTrajectory& reference,
                         const tracking::TrackerConfig& config, const RunOptions& options = {});
 

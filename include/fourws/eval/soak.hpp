@@ -8,6 +8,8 @@
 #include <string>
 
 #include "fourws/config/robot_config.hpp"
+#include "fourws/config/robot_plant.hpp"
+#include "fourws/sim/sensors.hpp"
 #include "fourws/eval/limit_audit.hpp"
 #include "fourws/tracking/tracker.hpp"
 
@@ -25,7 +27,11 @@ struct SoakOptions {
   /// or at most episode_steps_max steps).
   double start_offset = 0.1, start_yaw = 0.1;
   long episode_steps_max = 4000;
-  /// The measured state (what the tracker gets) is the simulated one plus: a pose offset that
+  /// The plant each episode drives (seeded per episode) and the sensors between it and the
+  /// perturbations below.
+  config::PlantKind plant = config::PlantKind::Kinematic;
+  sim::SensorOptions sensors = sim::SensorOptions::ideal();
+  /// The measured state (what the tracker gets) is the sensors' measurement plus: a pose offset that
   /// jumps by N(0, jump_sigma) m / N(0, jump_yaw_sigma) rad with probability jump_probability
   /// a step (a relocalisation) and otherwise decays 1 % a step; pose noise N(0, pose_noise) m
   /// and rad every step; steering-rate noise N(0, rate_noise) rad/s. With nan_probability a step

@@ -34,6 +34,8 @@
 #include "fourws/maps/occupancy_grid.hpp"
 #include "fourws/planning/path_planner.hpp"
 #include "fourws/config/robot_config.hpp"
+#include "fourws/config/robot_plant.hpp"
+#include "fourws/sim/sensors.hpp"
 #include "fourws/eval/closed_loop.hpp"
 #include "fourws/tracking/reference_trajectory.hpp"
 #include "fourws/tracking/tracker.hpp"
@@ -45,9 +47,13 @@ namespace fourws {
 struct PlanAndTrackRequest {
   planning::PlanRequest plan{};  ///< start, goal, planner, budget, seed
   tracking::TrackerKind tracker = tracking::TrackerKind::Ipopt;
-  /// Simulator settings; the actuator model is the robot's unless `actuators` is set.
+  /// The plant the robot is simulated on (the physical one by default) and what the tracker
+  /// measures of it (sim/sensors.hpp).
+  config::PlantKind plant = config::PlantKind::Mujoco;
+  sim::SensorOptions sensors = sim::SensorOptions::defaults();
+  /// The actuator model is the robot's unless `actuators` is set.
   std::optional<sim::ActuatorModel> actuators{};
-  std::uint64_t sim_seed = 0;
+  std::uint64_t sim_seed = 0;  ///< seeds the actuators' and the sensors' noise
   /// Give up tracking after this long (s); 0: twice the reference's duration + 10 s.
   double time_limit = 0.0;
   /// The tracking run's progress in [0, 1] (eval::RunOptions::on_progress); may be empty.
@@ -58,7 +64,7 @@ enum class PlanAndTrackStatus {
   Ok,                  ///< planned, and the tracker drove the robot to the path's end
   PlanningFailed,      ///< no exact path (see plan.status and message)
   ReferenceFailed,     ///< the path could not be timed for this robot (see message)
-  TrackingUnfinished,  ///< the run hit its time limit before the end of the path
+  TrackingUnfinished,  ///< the run ended (time limit, or the tracker gave up) away from the end
   Cancelled,           ///< the caller's stop token ended the job (see message for the stage)
 };
 
@@ -110,8 +116,8 @@ class PlanAndTrack {
       const tracking::ReferenceTrajectory& reference,
       tracking::TrackerKind kind = tracking::TrackerKind::Ipopt) const;
 
-  /// Plans, times and drives the path in the simulator; `cancel` stops planning (and the job
-  /// before tracking starts). Never throws for runtime outcomes;
+  /// Plans, times and drives the path on request.plant (config::makePlant), the tracker seeing
+  /// it through request.sensors; `cancel` stops planning (and the job before tracking starts). Never throws for runtime outcomes;
   /// @throws std::invalid_argument for a malformed request.
   PlanAndTrackResult planAndSimulate(const PlanAndTrackRequest& request,
                                      std::stop_token cancel = {}) const;
