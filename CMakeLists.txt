@@ -15,6 +15,7 @@ endif()
 option(FOURWS_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FOURWS_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
 option(FOURWS_BUILD_CLI "Build the fourws command-line tool" ON)
+option(FOURWS_BUILD_PYTHON "Build the Python bindings when pybind11 is found (docs/python.md)" ON)
 # Shared libraries, so that a library's private dependencies (OMPL, Ipopt) stay private to it.
 option(BUILD_SHARED_LIBS "Build shared libraries" ON)
 
@@ -37,6 +38,9 @@ foreach(sub src/io src/sim src/maps planners src/tracking src/config src/eval sr
 endforeach()
 if(FOURWS_BUILD_CLI)
   add_subdirectory(src/cli)
+endif()
+if(FOURWS_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 if(FOURWS_BUILD_TESTS)
   enable_testing()
