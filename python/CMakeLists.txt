@@ -18,6 +18,8 @@ if(NOT Python3_FOUND OR NOT pybind11_FOUND OR NOT TARGET fourws_cli)
                  "scripts/setup.sh installs them)")
   return()
 endif()
+# The interpreter the tests run with (tests/python).
+set(FOURWS_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} CACHE INTERNAL "")
 message(STATUS "fourws: Python bindings for ${Python3_EXECUTABLE} (${Python3_VERSION}), "
                "pybind11 ${pybind11_VERSION}")
 

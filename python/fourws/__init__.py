@@ -52,8 +52,8 @@ SIMULATION_COLUMNS = ("t", "x", "y", "yaw", "vx", "vy", "omega", "slip") + tuple
         f"{q}{w}" for q in ("slip_speed", "slip_angle", "normal_force", "utilization")
         for w in _WHEELS)
 #: TrackerOutput.status values, in the order of the commands' `result` column.
-TRACKER_STATUSES = ("Working", "Finished", "FallbackShifted", "FallbackGeometric",
-                    "ErrorInvalidInput")
+TRACKER_STATUSES = ("working", "finished", "fallback_shifted", "fallback_geometric",
+                    "error_invalid_input")
 _ICR_KINDS = np.array(["finite", "infinite", "inconsistent"])
 _LIMIT_NAMES = np.array(["none", "v_max", "friction"])
 

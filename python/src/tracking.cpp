@@ -280,8 +280,8 @@ the actual steering angles delta, steering rates delta_rate and wheel speeds V (
 One control step's command: send `delta` and `V` to the wheels for the next period.
 )doc")
       .def_property_readonly("status", [](const PyTrackerOutput& o) { return tracking::toString(o.status); },
-                             "'Working', 'Finished', 'FallbackShifted', 'FallbackGeometric' or "
-                             "'ErrorInvalidInput'")
+                             "'working', 'finished', 'fallback_shifted', 'fallback_geometric' or "
+                             "'error_invalid_input'")
       .def_property_readonly("delta", [](const PyTrackerOutput& o) { return wheelsArray(o.out.commands.delta); },
                              "commanded steering angles, rad (4,)")
       .def_property_readonly("V", [](const PyTrackerOutput& o) { return wheelsArray(o.out.commands.V); },
@@ -309,7 +309,7 @@ One control step's command: send `delta` and `V` to the wheels for the next peri
   py::class_<PyTracker>(m, "Tracker", R"doc(
 A path tracker for the caller's own control loop (ruckig style): step(input) once every `dt`
 seconds from the robot's measurements; it never raises in the loop (non-finite input gives
-status 'ErrorInvalidInput' and a stop command).
+status 'error_invalid_input' and a stop command).
 
 >>> trk = fourws.Tracker(ref, kind="ipopt")
 >>> out = trk.step(fourws.TrackerInput(t=0.0, pose=(0, 0, 0)))
