@@ -19,6 +19,7 @@ packages=(
   libgtest-dev             # tests
   libbenchmark-dev         # benchmarks
   python3 python3-matplotlib python3-numpy python3-yaml python3-pil   # figures, plots, reports
+  pybind11-dev python3-dev python3-pytest   # the Python bindings and their tests (docs/python.md)
 )
 
 packages+=("$@")

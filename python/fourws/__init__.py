@@ -30,7 +30,8 @@ from . import _fourws
 
 __all__ = [
     "Plant", "PlanResult", "Reference", "RobotConfig", "RobotGeometry", "RobotLimits",
-    "Tracker", "TrackerInput", "TrackerOutput", "WheelCommands", "IcrEstimate", "IcrMotion",
+    "Tracker", "TrackerInput", "TrackerOutput", "WheelCommands", "Saturation", "IcrEstimate",
+    "IcrMotion",
     "TrackResult", "SimulationResult", "constrained_maneuver", "generic_maneuver", "maneuver",
     "saturate", "icr_from_steering", "icr_from_twist", "twist_from_wheels", "plan", "track",
     "replay", "simulate", "TRAJECTORY_COLUMNS", "COMMANDS_COLUMNS", "SIMULATION_COLUMNS",

@@ -214,3 +214,19 @@ def test_forward_problem_bad_input(geom):
         fourws.twist_from_wheels(geom, np.zeros((3, 4)), np.zeros((2, 4)))
     with pytest.raises(ValueError, match=r"ignore: at least two wheels"):
         fourws.icr_from_steering(geom, [0.0] * 4, ignore=[True, True, True, False])
+
+
+def test_stub_declares_every_public_name():
+    import ast
+    import pathlib
+    stub = pathlib.Path(fourws.__file__).with_suffix(".pyi")
+    tree = ast.parse(stub.read_text())
+    declared = set()
+    for node in tree.body:
+        if isinstance(node, (ast.ClassDef, ast.FunctionDef)):
+            declared.add(node.name)
+        elif isinstance(node, ast.AnnAssign):
+            declared.add(node.target.id)
+    assert set(fourws.__all__) <= declared, set(fourws.__all__) - declared
+    for name in fourws.__all__:
+        assert getattr(fourws, name).__doc__ or not callable(getattr(fourws, name)), name
