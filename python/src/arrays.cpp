@@ -55,11 +55,6 @@ py::array_t<double> newRows(py::ssize_t n, py::ssize_t cols, bool single) {
   return py::array_t<double>({n, cols});
 }
 
-py::array_t<double> newColumn(py::ssize_t n, bool single) {
-  if (single) return py::array_t<double>(std::vector<py::ssize_t>{});
-  return py::array_t<double>({n});
-}
-
 Pose2 poseArg(const py::handle& obj, const char* name) {
   DoubleArray a;
   try {

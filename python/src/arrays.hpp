@@ -58,8 +58,12 @@ class WheelRows {
 
 /// A new float64 array of shape (n, cols), or (cols,) when `single`.
 py::array_t<double> newRows(py::ssize_t n, py::ssize_t cols, bool single);
-/// A new float64 array of shape (n,), or a 0-d array when `single`.
-py::array_t<double> newColumn(py::ssize_t n, bool single);
+/// A new array of shape (n,), or a 0-d array when `single`.
+template <class T>
+py::array_t<T> newElements(py::ssize_t n, bool single) {
+  if (single) return py::array_t<T>(std::vector<py::ssize_t>{});
+  return py::array_t<T>({n});
+}
 
 /// A pose from a sequence (x, y, yaw). @throws std::invalid_argument naming `name`.
 Pose2 poseArg(const py::handle& obj, const char* name);

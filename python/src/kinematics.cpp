@@ -70,52 +70,31 @@ class Directions {
   bool scalar_ = false;
 };
 
-// Where the batch loop writes; r, singular and omega may be null (not wanted).
-struct ManeuverOutput {
-  double* delta = nullptr;
-  double* V = nullptr;
-  double* r = nullptr;
-  bool* singular = nullptr;
-  double* omega = nullptr;
-};
-
-std::string elementPrefix(py::ssize_t i, bool scalar) {
-  return scalar ? std::string() : "element " + std::to_string(i) + ": ";
-}
-
-// The loop over N ICRs; returns the first error's message (empty when none).
-std::string maneuverLoop(const RobotGeometry& geom, const Column& R, const Column& beta,
-                         const Directions& d, const Column& rate, bool rate_is_omega,
-                         Algorithm algorithm, py::ssize_t n, bool scalar,
-                         const ManeuverOutput& out) {
-  for (py::ssize_t i = 0; i < n; ++i) {
-    try {
-      const std::optional<Direction> dir = d[i];
-      if (!dir) {
-        std::string v = std::to_string(d.raw(i));
-        throw std::invalid_argument("d = " + v + ": must be 0 (anticlockwise) or 1 (clockwise)");
+// Runs body(i) for i in [0, n) with the GIL released. The first std::invalid_argument stops the
+// loop and is raised (as ValueError) with its element named: "element 3: R = nan: ...".
+template <class Body>
+void forEachElement(py::ssize_t n, bool scalar, Body&& body) {
+  std::string error;
+  {
+    py::gil_scoped_release release;
+    for (py::ssize_t i = 0; i < n; ++i) {
+      try {
+        body(i);
+      } catch (const std::invalid_argument& e) {
+        error = (scalar ? std::string() : "element " + std::to_string(i) + ": ") + e.what();
+        break;
       }
-      const Icr icr = Icr::polar(R[i], beta[i], *dir);
-      const IcrMotion motion = rate_is_omega ? IcrMotion::withOmega(icr, rate[i])
-                                             : IcrMotion::withSpeed(icr, rate[i]);
-      const WheelCommands c = algorithm == Algorithm::Constrained
-                                  ? constrainedManeuver(geom, motion)
-                                  : genericManeuver(geom, motion);
-      for (std::size_t k = 0; k < 4; ++k) {
-        out.delta[4 * i + static_cast<py::ssize_t>(k)] = c.delta[k];
-        out.V[4 * i + static_cast<py::ssize_t>(k)] = c.V[k];
-      }
-      if (out.r)
-        for (std::size_t k = 0; k < 4; ++k) out.r[4 * i + static_cast<py::ssize_t>(k)] = c.r[k];
-      if (out.singular)
-        for (std::size_t k = 0; k < 4; ++k)
-          out.singular[4 * i + static_cast<py::ssize_t>(k)] = c.singular[k];
-      if (out.omega) out.omega[i] = c.omega;
-    } catch (const std::invalid_argument& e) {
-      return elementPrefix(i, scalar) + e.what();
     }
   }
-  return {};
+  if (!error.empty()) throw std::invalid_argument(error);
+}
+
+void copyWheels(const PerWheel<double>& from, double* to) {
+  for (std::size_t k = 0; k < 4; ++k) to[k] = from[k];
+}
+
+PerWheel<double> rowWheels(const double* row) {
+  return {row[0], row[1], row[2], row[3]};
 }
 
 Algorithm parseAlgorithm(const std::string& name) {
@@ -124,7 +103,8 @@ Algorithm parseAlgorithm(const std::string& name) {
   throw std::invalid_argument("algorithm = '" + name + "': must be 'constrained' or 'generic'");
 }
 
-// The shared body of constrained_maneuver, generic_maneuver and maneuver.
+// The shared body of constrained_maneuver, generic_maneuver and maneuver (full: also r,
+// singular and omega).
 py::tuple maneuverBatch(const RobotGeometry& geom, DoubleArray R_in, DoubleArray beta_in,
                         const py::object& d_in, const py::object& V_in,
                         const py::object& omega_in, Algorithm algorithm, bool full) {
@@ -145,23 +125,35 @@ py::tuple maneuverBatch(const RobotGeometry& geom, DoubleArray R_in, DoubleArray
   }
   const bool scalar = R.isScalar() && beta.isScalar() && d.isScalar() && rate.isScalar();
   py::array_t<double> delta = newRows(n, 4, scalar), V = newRows(n, 4, scalar);
-  ManeuverOutput out{delta.mutable_data(), V.mutable_data()};
   py::array_t<double> r, omega;
   py::array_t<bool> singular;
   if (full) {
     r = newRows(n, 4, scalar);
-    omega = newColumn(n, scalar);
+    omega = newElements<double>(n, scalar);
     singular = scalar ? py::array_t<bool>({py::ssize_t{4}}) : py::array_t<bool>({n, py::ssize_t{4}});
-    out.r = r.mutable_data();
-    out.omega = omega.mutable_data();
-    out.singular = singular.mutable_data();
   }
-  std::string error;
-  {
-    py::gil_scoped_release release;
-    error = maneuverLoop(geom, R, beta, d, rate, rate_is_omega, algorithm, n, scalar, out);
-  }
-  if (!error.empty()) throw std::invalid_argument(error);
+  double* delta_out = delta.mutable_data();
+  double* V_out = V.mutable_data();
+  double* r_out = full ? r.mutable_data() : nullptr;
+  double* omega_out = full ? omega.mutable_data() : nullptr;
+  bool* singular_out = full ? singular.mutable_data() : nullptr;
+  forEachElement(n, scalar, [&](py::ssize_t i) {
+    const std::optional<Direction> dir = d[i];
+    if (!dir)
+      throw std::invalid_argument("d = " + std::to_string(d.raw(i)) +
+                                  ": must be 0 (anticlockwise) or 1 (clockwise)");
+    const Icr icr = Icr::polar(R[i], beta[i], *dir);
+    const IcrMotion motion = rate_is_omega ? IcrMotion::withOmega(icr, rate[i])
+                                           : IcrMotion::withSpeed(icr, rate[i]);
+    const WheelCommands c = algorithm == Algorithm::Constrained ? constrainedManeuver(geom, motion)
+                                                                : genericManeuver(geom, motion);
+    copyWheels(c.delta, delta_out + 4 * i);
+    copyWheels(c.V, V_out + 4 * i);
+    if (!full) return;
+    copyWheels(c.r, r_out + 4 * i);
+    for (std::size_t k = 0; k < 4; ++k) singular_out[4 * i + static_cast<py::ssize_t>(k)] = c.singular[k];
+    omega_out[i] = c.omega;
+  });
   if (full) return py::make_tuple(delta, V, r, singular, omega);
   return py::make_tuple(delta, V);
 }
@@ -173,40 +165,29 @@ py::tuple saturateBatch(DoubleArray V_in, DoubleArray r_in, const RobotLimits& l
   if (V.rows() != r.rows() || V.isSingle() != r.isSingle())
     throw std::invalid_argument("r: shape does not match V's");
   const py::ssize_t n = V.rows();
-  py::array_t<double> V_out = newRows(n, 4, V.isSingle());
-  py::array_t<double> scale = newColumn(n, V.isSingle());
-  py::array_t<int> wheel = V.isSingle() ? py::array_t<int>(std::vector<py::ssize_t>{})
-                                        : py::array_t<int>({n});
-  py::array_t<int> limit = V.isSingle() ? py::array_t<int>(std::vector<py::ssize_t>{})
-                                        : py::array_t<int>({n});
+  const bool single = V.isSingle();
+  py::array_t<double> V_out = newRows(n, 4, single), scale = newElements<double>(n, single);
+  py::array_t<int> wheel = newElements<int>(n, single), limit = newElements<int>(n, single);
   double* vo = V_out.mutable_data();
   double* so = scale.mutable_data();
   int* wo = wheel.mutable_data();
   int* lo = limit.mutable_data();
-  std::string error;
-  {
-    py::gil_scoped_release release;
-    for (py::ssize_t i = 0; i < n && error.empty(); ++i) {
-      WheelCommands c;
-      for (std::size_t k = 0; k < 4; ++k) {
-        c.V[k] = V.row(i)[k];
-        c.r[k] = r.row(i)[k];
-        if (std::isnan(c.V[k]) || std::isnan(c.r[k]) || c.r[k] < 0.0) {
-          error = elementPrefix(i, V.isSingle()) + (std::isnan(c.V[k]) ? "V" : "r") +
-                  std::to_string(k + 1) + " = " + std::to_string(std::isnan(c.V[k]) ? c.V[k] : c.r[k]) +
-                  ": must be a number (r >= 0)";
-          break;
-        }
-      }
-      if (!error.empty()) break;
-      const Saturation s = computeSaturation(c, limits);
-      for (std::size_t k = 0; k < 4; ++k) vo[4 * i + static_cast<py::ssize_t>(k)] = c.V[k] * s.scale;
-      so[i] = s.scale;
-      wo[i] = s.wheel;
-      lo[i] = static_cast<int>(s.limit);
+  forEachElement(n, single, [&](py::ssize_t i) {
+    WheelCommands c;
+    c.V = rowWheels(V.row(i));
+    c.r = rowWheels(r.row(i));
+    for (std::size_t k = 0; k < 4; ++k) {
+      if (std::isnan(c.V[k])) throw std::invalid_argument("V" + std::to_string(k + 1) + " = nan");
+      if (!(c.r[k] >= 0.0))
+        throw std::invalid_argument("r" + std::to_string(k + 1) + " = " + std::to_string(c.r[k]) +
+                                    ": must be >= 0");
     }
-  }
-  if (!error.empty()) throw std::invalid_argument(error);
+    const Saturation sat = computeSaturation(c, limits);
+    copyWheels(applySaturation(c, sat).V, vo + 4 * i);
+    so[i] = sat.scale;
+    wo[i] = sat.wheel;
+    lo[i] = static_cast<int>(sat.limit);
+  });
   return py::make_tuple(V_out, scale, wheel, limit);
 }
 
@@ -222,33 +203,20 @@ py::tuple icrFromSteeringBatch(const RobotGeometry& geom, DoubleArray delta_in,
   }
   const py::ssize_t n = delta.rows();
   const bool single = delta.isSingle();
-  py::array_t<int> kind = single ? py::array_t<int>(std::vector<py::ssize_t>{}) : py::array_t<int>({n});
-  py::array_t<int> used = single ? py::array_t<int>(std::vector<py::ssize_t>{}) : py::array_t<int>({n});
-  py::array_t<double> R = newColumn(n, single), beta = newColumn(n, single),
-                      residual = newColumn(n, single);
+  py::array_t<int> kind = newElements<int>(n, single), used = newElements<int>(n, single);
+  py::array_t<double> R = newElements<double>(n, single), beta = newElements<double>(n, single),
+                      residual = newElements<double>(n, single);
   int* ko = kind.mutable_data();
   int* uo = used.mutable_data();
   double *Ro = R.mutable_data(), *bo = beta.mutable_data(), *ro = residual.mutable_data();
-  std::string error;
-  {
-    py::gil_scoped_release release;
-    for (py::ssize_t i = 0; i < n; ++i) {
-      PerWheel<double> d{};
-      for (std::size_t k = 0; k < 4; ++k) d[k] = delta.row(i)[k];
-      try {
-        const IcrEstimate e = icrFromSteering(geom, d, ignore);
-        ko[i] = static_cast<int>(e.kind);
-        Ro[i] = e.R;
-        bo[i] = e.beta;
-        ro[i] = e.residual;
-        uo[i] = e.wheels_used;
-      } catch (const std::invalid_argument& e) {
-        error = elementPrefix(i, single) + e.what();
-        break;
-      }
-    }
-  }
-  if (!error.empty()) throw std::invalid_argument(error);
+  forEachElement(n, single, [&](py::ssize_t i) {
+    const IcrEstimate e = icrFromSteering(geom, rowWheels(delta.row(i)), ignore);
+    ko[i] = static_cast<int>(e.kind);
+    Ro[i] = e.R;
+    bo[i] = e.beta;
+    ro[i] = e.residual;
+    uo[i] = e.wheels_used;
+  });
   return py::make_tuple(kind, R, beta, residual, used);
 }
 
@@ -259,30 +227,15 @@ py::tuple twistFromWheelsBatch(const RobotGeometry& geom, DoubleArray delta_in, 
     throw std::invalid_argument("V: shape does not match delta's");
   const py::ssize_t n = delta.rows();
   const bool single = delta.isSingle();
-  py::array_t<double> twist = newRows(n, 3, single), residual = newColumn(n, single);
+  py::array_t<double> twist = newRows(n, 3, single), residual = newElements<double>(n, single);
   double *to = twist.mutable_data(), *ro = residual.mutable_data();
-  std::string error;
-  {
-    py::gil_scoped_release release;
-    for (py::ssize_t i = 0; i < n; ++i) {
-      PerWheel<double> d{}, v{};
-      for (std::size_t k = 0; k < 4; ++k) {
-        d[k] = delta.row(i)[k];
-        v[k] = V.row(i)[k];
-      }
-      try {
-        const TwistEstimate e = twistFromWheels(geom, d, v);
-        to[3 * i] = e.twist.vx;
-        to[3 * i + 1] = e.twist.vy;
-        to[3 * i + 2] = e.twist.omega;
-        ro[i] = e.residual;
-      } catch (const std::invalid_argument& e) {
-        error = elementPrefix(i, single) + e.what();
-        break;
-      }
-    }
-  }
-  if (!error.empty()) throw std::invalid_argument(error);
+  forEachElement(n, single, [&](py::ssize_t i) {
+    const TwistEstimate e = twistFromWheels(geom, rowWheels(delta.row(i)), rowWheels(V.row(i)));
+    to[3 * i] = e.twist.vx;
+    to[3 * i + 1] = e.twist.vy;
+    to[3 * i + 2] = e.twist.omega;
+    ro[i] = e.residual;
+  });
   return py::make_tuple(twist, residual);
 }
 
@@ -292,46 +245,30 @@ py::tuple icrFromTwistBatch(DoubleArray vx_in, DoubleArray vy_in, DoubleArray om
       om(std::move(omega_in), "omega");
   const py::ssize_t n = broadcastLength({{&vx, "vx"}, {&vy, "vy"}, {&om, "omega"}});
   const bool scalar = vx.isScalar() && vy.isScalar() && om.isScalar();
-  py::array_t<double> R = newColumn(n, scalar), beta = newColumn(n, scalar),
-                      V = newColumn(n, scalar), omega = newColumn(n, scalar);
-  py::array_t<int> d = scalar ? py::array_t<int>(std::vector<py::ssize_t>{}) : py::array_t<int>({n});
+  py::array_t<double> R = newElements<double>(n, scalar), beta = newElements<double>(n, scalar),
+                      V = newElements<double>(n, scalar), omega = newElements<double>(n, scalar);
+  py::array_t<int> d = newElements<int>(n, scalar);
   double *Ro = R.mutable_data(), *bo = beta.mutable_data(), *Vo = V.mutable_data(),
          *oo = omega.mutable_data();
   int* dout = d.mutable_data();
-  std::string error;
-  {
-    py::gil_scoped_release release;
-    for (py::ssize_t i = 0; i < n; ++i) {
-      try {
-        const IcrMotion m = IcrMotion::fromTwist({vx[i], vy[i], om[i]});
-        Ro[i] = m.icr.R();
-        bo[i] = m.icr.beta();
-        dout[i] = static_cast<int>(m.icr.direction());
-        Vo[i] = m.V;
-        oo[i] = m.omega;
-      } catch (const std::invalid_argument& e) {
-        error = elementPrefix(i, scalar) + e.what();
-        break;
-      }
-    }
-  }
-  if (!error.empty()) throw std::invalid_argument(error);
+  forEachElement(n, scalar, [&](py::ssize_t i) {
+    const IcrMotion m = IcrMotion::fromTwist({vx[i], vy[i], om[i]});
+    Ro[i] = m.icr.R();
+    bo[i] = m.icr.beta();
+    dout[i] = static_cast<int>(m.icr.direction());
+    Vo[i] = m.V;
+    oo[i] = m.omega;
+  });
   return py::make_tuple(R, beta, d, V, omega);
 }
 
 RobotLimits makeLimits(double v_max, double mu, double g, double steer_min, double steer_max,
                        double steer_rate_max, double steer_accel_max, double steer_lag_tau,
                        double drive_accel_max) {
-  RobotLimits l;
-  l.v_max = v_max;
-  l.mu = mu;
-  l.g = g;
-  l.steer_min = steer_min;
-  l.steer_max = steer_max;
-  l.steer_rate_max = steer_rate_max;
-  l.steer_accel_max = steer_accel_max;
-  l.steer_lag_tau = steer_lag_tau;
-  l.drive_accel_max = drive_accel_max;
+  const RobotLimits l{.v_max = v_max, .mu = mu, .g = g, .steer_min = steer_min,
+                      .steer_max = steer_max, .steer_rate_max = steer_rate_max,
+                      .steer_accel_max = steer_accel_max, .steer_lag_tau = steer_lag_tau,
+                      .drive_accel_max = drive_accel_max};
   l.validate();
   return l;
 }

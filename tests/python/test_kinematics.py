@@ -230,3 +230,12 @@ def test_stub_declares_every_public_name():
     assert set(fourws.__all__) <= declared, set(fourws.__all__) - declared
     for name in fourws.__all__:
         assert getattr(fourws, name).__doc__ or not callable(getattr(fourws, name)), name
+
+
+def test_saturate_bad_input(geom):
+    wc = fourws.maneuver(geom, [1.0, 2.0], 0.0, 0, 0.5)
+    bad = wc._replace(r=np.array([[1.0] * 4, [1.0, -1.0, 1.0, 1.0]]))
+    with pytest.raises(ValueError, match=r"element 1: r2 = -1"):
+        fourws.saturate(bad, fourws.RobotLimits.paper())
+    with pytest.raises(ValueError, match=r"r: shape does not match V's"):
+        fourws.saturate(wc._replace(r=wc.r[:1]), fourws.RobotLimits.paper())
