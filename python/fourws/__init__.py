@@ -14,6 +14,7 @@ import numpy as np
 
 from ._fourws import (  # noqa: F401  (re-exported)
     Plant,
+    Planner,
     PlanResult,
     Reference,
     RobotConfig,
@@ -29,7 +30,7 @@ from ._fourws import (  # noqa: F401  (re-exported)
 from . import _fourws
 
 __all__ = [
-    "Plant", "PlanResult", "Reference", "RobotConfig", "RobotGeometry", "RobotLimits",
+    "Plant", "Planner", "PlanResult", "Reference", "RobotConfig", "RobotGeometry", "RobotLimits",
     "Tracker", "TrackerInput", "TrackerOutput", "WheelCommands", "Saturation", "IcrEstimate",
     "IcrMotion",
     "TrackResult", "SimulationResult", "constrained_maneuver", "generic_maneuver", "maneuver",

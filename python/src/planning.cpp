@@ -1,5 +1,6 @@
 // plan(): one OMPL planning call of the robot's footprint on a map_server map.
 #include <cmath>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -22,11 +23,26 @@ struct PlanOutcome {
   maps::Footprint footprint = maps::Footprint::paperRobot();
 };
 
-PlanOutcome plan(const py::object& map_yaml, const py::object& start, const py::object& goal,
-                 double time, const std::optional<std::string>& planner, const py::object& robot,
-                 long long seed) {
-  const std::string map_path = py::module_::import("os").attr("fspath")(map_yaml).cast<std::string>();
+// One map loaded once and the robot's footprint checker on it, for many plans.
+struct PyPlanner {
+  std::shared_ptr<const maps::OccupancyGrid> grid;  // outlives the planner that checks on it
+  std::shared_ptr<const planning::PathPlanner> planner;
+  maps::Footprint footprint = maps::Footprint::paperRobot();
+};
+
+PyPlanner makePlanner(const py::object& map_yaml, const py::object& robot) {
+  const std::string path = py::module_::import("os").attr("fspath")(map_yaml).cast<std::string>();
   const RobotConfig config = robotArg(robot);
+  PyPlanner p;
+  p.footprint = config.footprint;
+  py::gil_scoped_release release;
+  p.grid = std::make_shared<const maps::OccupancyGrid>(maps::loadMap(path));
+  p.planner = std::make_shared<const planning::PathPlanner>(*p.grid, config.footprint);
+  return p;
+}
+
+PlanOutcome planOn(const PyPlanner& p, const py::object& start, const py::object& goal,
+                   double time, const std::optional<std::string>& planner, long long seed) {
   planning::PlanRequest rq;
   rq.start = poseArg(start, "start");
   rq.goal = poseArg(goal, "goal");
@@ -39,12 +55,16 @@ PlanOutcome plan(const py::object& map_yaml, const py::object& start, const py::
   rq.seed = static_cast<std::uint32_t>(seed);
   if (planner) rq.planner = planning::parsePlannerType(*planner);
   PlanOutcome out;
-  out.footprint = config.footprint;
+  out.footprint = p.footprint;
   py::gil_scoped_release release;
-  const maps::OccupancyGrid grid = maps::loadMap(map_path);
-  const planning::PathPlanner path_planner(grid, config.footprint);
-  out.result = path_planner.plan(rq);
+  out.result = p.planner->plan(rq);
   return out;
+}
+
+PlanOutcome plan(const py::object& map_yaml, const py::object& start, const py::object& goal,
+                 double time, const std::optional<std::string>& planner, const py::object& robot,
+                 long long seed) {
+  return planOn(makePlanner(map_yaml, robot), start, goal, time, planner, seed);
 }
 
 }  // namespace
@@ -85,6 +105,21 @@ The outcome of plan(): a value, never an exception. `ok` is True for an exact pa
         return "PlanResult(status='" + std::string(planning::toString(p.result.status)) +
                "', poses=" + std::to_string(p.result.path.size()) +
                ", length=" + std::string(py::str(py::float_(p.result.length))) + ")";
+      });
+
+  py::class_<PyPlanner>(m, "Planner", R"doc(
+A map loaded once with the robot's footprint checker, for many plans on it (plan() loads the
+map at every call).
+
+>>> planner = fourws.Planner("maps/warehouse.yaml", robot="robots/paper.yaml")
+>>> result = planner.plan((4.0, 3.35, 0.0), (20.0, 10.95, np.pi), time=1.0)
+)doc")
+      .def(py::init(&makePlanner), "map_yaml"_a, "robot"_a = py::none(),
+           "Raises ValueError naming the map file, or the robot file and key.")
+      .def("plan", &planOn, "start"_a, "goal"_a, "time"_a = 1.0, "planner"_a = py::none(),
+           "seed"_a = 1, "As fourws.plan() on this map and robot.")
+      .def_property_readonly("footprint", [](const PyPlanner& p) {
+        return py::make_tuple(p.footprint.length(), p.footprint.width(), p.footprint.margin());
       });
 
   m.def("plan", &plan, "map_yaml"_a, "start"_a, "goal"_a, "time"_a = 1.0,

@@ -81,3 +81,14 @@ def test_plan_bad_arguments_raise(source_dir, tmp_path):
         fourws.plan(tmp_path / "nowhere.yaml", (2, 1.5, 0), (3, 1.5, 0))
     with pytest.raises(ValueError, match=r"start.*nan"):
         fourws.plan(mp, (float("nan"), 1.5, 0), (3, 1.5, 0))
+
+
+def test_a_planner_plans_as_plan_does(source_dir):
+    mp = source_dir / "maps" / "doorway.yaml"
+    planner = fourws.Planner(mp, robot=source_dir / "robots" / "paper.yaml")
+    assert planner.footprint == (0.65, 0.70, 0.05)
+    a = planner.plan((2, 1.5, 0), (3, 2.5, 0.5), planner="RRTConnect", seed=5)
+    b = fourws.plan(mp, (2, 1.5, 0), (3, 2.5, 0.5), planner="RRTConnect", seed=5)
+    np.testing.assert_array_equal(a.path, b.path)
+    with pytest.raises(ValueError, match=r"goal: expected \(x, y, yaw\)"):
+        planner.plan((2, 1.5, 0), (3, 2.5))
