@@ -14,5 +14,5 @@ if(FOURWS_BUILD_TESTS AND TARGET fourws_python)
            COMMAND ${FOURWS_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/plan_and_track.py
                    --out ${CMAKE_CURRENT_BINARY_DIR}/plan_and_track_python.png)
   set_tests_properties(examples.python.plan_and_track PROPERTIES
-    TIMEOUT 300 ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
+    TIMEOUT 300 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;PYTHONPATH=${PROJECT_BINARY_DIR}/python")
 endif()

@@ -9,5 +9,5 @@ foreach(suite kinematics robot_planning tracking simulation)
                    ${CMAKE_CURRENT_SOURCE_DIR}/test_${suite}.py)
   set_tests_properties(python.${suite} PROPERTIES
     TIMEOUT 300
-    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;FOURWS_SOURCE_DIR=${PROJECT_SOURCE_DIR};FOURWS_CLI=$<TARGET_FILE:fourws>")
+    ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;PYTHONPATH=${PROJECT_BINARY_DIR}/python;FOURWS_SOURCE_DIR=${PROJECT_SOURCE_DIR};FOURWS_CLI=$<TARGET_FILE:fourws>")
 endforeach()
