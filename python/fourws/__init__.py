@@ -35,15 +35,22 @@ __all__ = [
     "IcrMotion",
     "TrackResult", "SimulationResult", "constrained_maneuver", "generic_maneuver", "maneuver",
     "saturate", "icr_from_steering", "icr_from_twist", "twist_from_wheels", "plan", "track",
-    "replay", "simulate", "TRAJECTORY_COLUMNS", "COMMANDS_COLUMNS", "SIMULATION_COLUMNS",
+    "replay", "simulate", "TRAJECTORY_COLUMNS", "COMMANDS_COLUMNS", "MEASUREMENTS_COLUMNS",
+    "SIMULATION_COLUMNS",
     "TRACKER_STATUSES", "inf",
 ]
 
 _WHEELS = ("1", "2", "3", "4")
-#: Columns of TrackResult.trajectory (those of a run's trajectory.csv).
-TRAJECTORY_COLUMNS = ("t", "x", "y", "yaw", "vx", "vy", "omega", "slip", "cross_track",
-                      "heading_error") + tuple("delta" + w for w in _WHEELS) + tuple(
-                          "V" + w for w in _WHEELS)
+_STATE_COLUMNS = ("t", "x", "y", "yaw", "vx", "vy", "omega", "slip", "cross_track",
+                  "heading_error") + tuple("delta" + w for w in _WHEELS) + tuple(
+                      "V" + w for w in _WHEELS)
+#: Columns of TrackResult.trajectory (those of a run's trajectory.csv: the true state, then the
+#: tyres, zero on the kinematic plant).
+TRAJECTORY_COLUMNS = _STATE_COLUMNS + tuple(
+    f"{q}{w}" for q in ("slip_speed", "slip_angle", "utilization") for w in _WHEELS)
+#: Columns of TrackResult.measurements (measurements.csv: what the tracker was given, the
+#: estimated pose, the odometry twist and residual, the encoder readings, then the rates).
+MEASUREMENTS_COLUMNS = _STATE_COLUMNS + tuple("delta_rate" + w for w in _WHEELS)
 #: Columns of TrackResult.commands (commands.csv; mode 0 tracking / 1 resteering, result an
 #: index into TRACKER_STATUSES).
 COMMANDS_COLUMNS = ("t", "R", "beta", "d") + tuple("delta" + w for w in _WHEELS) + tuple(
@@ -103,13 +110,15 @@ class IcrMotion(NamedTuple):
 
 
 class TrackResult(NamedTuple):
-    """A closed-loop run (track, replay): trajectory (N, 18), TRAJECTORY_COLUMNS; commands
-    (N, 16), COMMANDS_COLUMNS; summary dict (its "metrics" are those of the CLI's
-    summary.json); finished: the tracker reached the path's end within its tolerances."""
+    """A closed-loop run (track, replay): trajectory (N, 30), TRAJECTORY_COLUMNS (the truth);
+    commands (N, 16), COMMANDS_COLUMNS; summary dict (its "metrics" are those of the CLI's
+    summary.json); finished: the tracker reached the path's end within its tolerances;
+    measurements (N, 22), MEASUREMENTS_COLUMNS (what the tracker was given)."""
     trajectory: np.ndarray
     commands: np.ndarray
     summary: dict
     finished: bool
+    measurements: np.ndarray
 
 
 class SimulationResult(NamedTuple):
@@ -181,31 +190,35 @@ def _reference(reference: Any, robot: Any) -> Reference:
 
 
 def track(reference: Any, *, robot: Any = None, tracker: str = "ipopt",
-          plant: str = "kinematic", actuators: str = "robot", seed: int = 0,
-          time_limit: float = 0.0) -> TrackResult:
+          plant: str = "mujoco", sensors: str = "default", actuators: str = "robot",
+          seed: int = 0, time_limit: float = 0.0) -> TrackResult:
     """Drives the robot along a reference in closed loop with a tracker on a simulated plant.
 
     reference: a Reference, or an (N, 3) path (timed for `robot`: None the paper robot, a
     RobotConfig or a YAML path). tracker: 'ipopt', 'nlopt', 'direct', 'swerve'. plant:
-    'kinematic' ('mujoco' is not yet supported by the closed loop: ValueError). actuators:
-    'robot', 'default' or 'ideal'; seed: their noise. time_limit: s, 0 = 2 x duration + 10 s.
+    'mujoco' (the physical plant, as `fourws track`) or 'kinematic'. sensors: 'default' (noisy,
+    late pose fixes and quantised encoders, docs/plant.md) or 'ideal' (the truth). actuators:
+    'robot', 'default' or 'ideal'; seed: their and the sensors' noise. time_limit: s, 0 = 2 x
+    duration + 10 s.
     """
     ref = _reference(reference, robot)
-    out = _fourws._track(ref, tracker, plant, actuators, seed, time_limit)
-    return TrackResult(out["trajectory"], out["commands"], out["summary"], out["finished"])
+    out = _fourws._track(ref, tracker, plant, sensors, actuators, seed, time_limit)
+    return TrackResult(out["trajectory"], out["commands"], out["summary"], out["finished"],
+                       out["measurements"])
 
 
 def replay(path: Any, *, robot: Any = None, tracker: str = "ipopt", plant: str = "kinematic",
-           actuators: str = "robot", seed: int = 0, repair: bool = False,
+           sensors: str = "ideal", actuators: str = "robot", seed: int = 0, repair: bool = False,
            speed_margin: float = 0.1, max_step: float = 1.0,
            max_yaw_step: float = float(np.deg2rad(45.0)), time_limit: float = 0.0) -> TrackResult:
     """`fourws replay` without the run folder: reads a recorded path CSV (x, y, yaw, optional
     t; docs/replay.md) with the strict reader (repair=True fixes and counts the repairable
     problems), times it for the robot and tracks it as track() does. Raises ValueError
     "FILE:LINE: ..." for a bad file."""
-    out = _fourws._replay(path, robot, tracker, plant, actuators, seed, repair, speed_margin,
-                          max_step, max_yaw_step, time_limit)
-    return TrackResult(out["trajectory"], out["commands"], out["summary"], out["finished"])
+    out = _fourws._replay(path, robot, tracker, plant, sensors, actuators, seed, repair,
+                          speed_margin, max_step, max_yaw_step, time_limit)
+    return TrackResult(out["trajectory"], out["commands"], out["summary"], out["finished"],
+                       out["measurements"])
 
 
 def simulate(delta: Any, V: Any, *, dt: float = 0.02, steps: Optional[int] = None,

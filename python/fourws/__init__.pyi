@@ -13,6 +13,7 @@ Pose = Sequence[float]
 
 inf: float
 TRAJECTORY_COLUMNS: tuple[str, ...]
+MEASUREMENTS_COLUMNS: tuple[str, ...]
 COMMANDS_COLUMNS: tuple[str, ...]
 SIMULATION_COLUMNS: tuple[str, ...]
 TRACKER_STATUSES: tuple[str, ...]
@@ -202,6 +203,7 @@ class TrackResult(NamedTuple):
     commands: np.ndarray
     summary: dict[str, Any]
     finished: bool
+    measurements: np.ndarray
 
 class SimulationResult(NamedTuple):
     trajectory: np.ndarray
@@ -209,10 +211,10 @@ class SimulationResult(NamedTuple):
     summary: dict[str, Any]
 
 def track(reference: Union[Reference, ArrayLike], *, robot: Robot = None, tracker: str = "ipopt",
-          plant: str = "kinematic", actuators: str = "robot", seed: int = 0,
-          time_limit: float = 0.0) -> TrackResult: ...
+          plant: str = "mujoco", sensors: str = "default", actuators: str = "robot",
+          seed: int = 0, time_limit: float = 0.0) -> TrackResult: ...
 def replay(path: Path, *, robot: Robot = None, tracker: str = "ipopt", plant: str = "kinematic",
-           actuators: str = "robot", seed: int = 0, repair: bool = False,
+           sensors: str = "ideal", actuators: str = "robot", seed: int = 0, repair: bool = False,
            speed_margin: float = 0.1, max_step: float = 1.0, max_yaw_step: float = ...,
            time_limit: float = 0.0) -> TrackResult: ...
 def simulate(delta: ArrayLike, V: ArrayLike, *, dt: float = 0.02, steps: Optional[int] = None,

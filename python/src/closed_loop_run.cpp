@@ -1,6 +1,7 @@
 #include "closed_loop_run.hpp"
 
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 
 #include "fourws/config/robot_plant.hpp"
@@ -12,10 +13,7 @@ eval::TrackingRun runTrack(tracking::Tracker& tracker, const tracking::Reference
                            const RobotConfig& robot, const tracking::TrackerConfig& config,
                            const TrackSettings& settings) {
   const config::PlantKind kind = config::parsePlantKind(settings.plant);
-  if (kind == config::PlantKind::Mujoco)
-    throw std::invalid_argument(
-        "plant = 'mujoco': the closed loop (eval::runTracking) drives the kinematic plant only; "
-        "the MuJoCo plant is not yet supported by track (simulate() and Plant run it)");
+  const sim::SensorOptions sensors = sim::sensorOptions(sim::parseSensorPreset(settings.sensors));
   if (!std::isfinite(settings.time_limit) || settings.time_limit < 0.0)
     throw std::invalid_argument("time_limit = " + std::to_string(settings.time_limit) +
                                 ": must be finite and >= 0 s (0: 2 x duration + 10 s)");
@@ -23,7 +21,9 @@ eval::TrackingRun runTrack(tracking::Tracker& tracker, const tracking::Reference
   opt.actuators = actuatorsArg(settings.actuators, robot);
   opt.seed = settings.seed;
   opt.time_limit = settings.time_limit;
-  return eval::runTracking(tracker, reference, config, opt);
+  opt.sensors = sensors;
+  const std::unique_ptr<sim::Plant> plant = config::makePlant(kind, robot, opt.actuators, opt.seed);
+  return eval::runTracking(tracker, reference, config, *plant, opt);
 }
 
 }  // namespace fourws::python

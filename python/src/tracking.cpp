@@ -51,20 +51,40 @@ py::object jsonToPython(const nlohmann::json& j) {
 py::tuple poseTuple(const Pose2& p) { return py::make_tuple(p.x, p.y, p.yaw); }
 py::tuple twistTuple(const Twist& t) { return py::make_tuple(t.vx, t.vy, t.omega); }
 
-// The run as arrays: trajectory (N, 18) and commands (N, 16), see TRAJECTORY_COLUMNS and
-// COMMANDS_COLUMNS in fourws/__init__.py (the columns of trajectory.csv and commands.csv, with
-// mode and result as numbers).
+// The run as arrays: trajectory (N, 30), commands (N, 16) and measurements (N, 22), see
+// TRAJECTORY_COLUMNS, COMMANDS_COLUMNS and MEASUREMENTS_COLUMNS in fourws/__init__.py (the
+// columns of trajectory.csv, commands.csv and measurements.csv, with mode and result as numbers).
 py::tuple runArrays(const eval::TrackingRun& run) {
   const auto n = static_cast<py::ssize_t>(run.samples.size());
-  py::array_t<double> traj({n, py::ssize_t{18}}), cmds({n, py::ssize_t{16}});
+  py::array_t<double> traj({n, py::ssize_t{30}}), cmds({n, py::ssize_t{16}}),
+      meas({n, py::ssize_t{22}});
   double* t = traj.mutable_data();
   double* c = cmds.mutable_data();
+  double* m = meas.mutable_data();
   for (const eval::RunSample& s : run.samples) {
     const double row[10] = {s.t,        s.pose.x,     s.pose.y, s.pose.yaw,     s.twist.vx,
                             s.twist.vy, s.twist.omega, s.slip,  s.cross_track, s.heading_error};
     for (double v : row) *t++ = v;
     for (double d : s.delta) *t++ = d;
     for (double v : s.V) *t++ = v;
+    for (const auto& w : s.contact) *t++ = w.slip_speed;
+    for (const auto& w : s.contact) *t++ = w.slip_angle;
+    for (const auto& w : s.contact) *t++ = w.utilization;
+    const tracking::TrackerInput& in = s.measured;
+    const double mrow[10] = {s.t,
+                             in.pose.x,
+                             in.pose.y,
+                             in.pose.yaw,
+                             s.measured_twist.vx,
+                             s.measured_twist.vy,
+                             s.measured_twist.omega,
+                             s.measured_slip,
+                             s.measured_cross_track,
+                             s.measured_heading_error};
+    for (double v : mrow) *m++ = v;
+    for (double d : in.delta) *m++ = d;
+    for (double v : in.V) *m++ = v;
+    for (double r : in.delta_rate) *m++ = r;
     const tracking::TrackerOutput& o = s.output;
     *c++ = s.t;
     *c++ = o.icr.R();
@@ -77,7 +97,7 @@ py::tuple runArrays(const eval::TrackingRun& run) {
     *c++ = s.solve_seconds * 1e6;
     *c++ = o.iterations;
   }
-  return py::make_tuple(traj, cmds);
+  return py::make_tuple(traj, cmds, meas);
 }
 
 // track() and replay(): the run, its arrays and its summary as a dict.
@@ -88,6 +108,7 @@ py::dict trackResult(const eval::TrackingRun& run, const PyReference& ref,
   summary["tracker"] = tracker_name;
   summary["robot"] = ref.robot.name;
   summary["plant"] = settings.plant;
+  summary["sensors"] = settings.sensors;
   summary["actuators"] = settings.actuators;
   summary["seed"] = settings.seed;
   summary["reference"] = py::dict("poses"_a = ref.reference.nodes().size(),
@@ -97,16 +118,18 @@ py::dict trackResult(const eval::TrackingRun& run, const PyReference& ref,
   py::dict out;
   out["trajectory"] = arrays[0];
   out["commands"] = arrays[1];
+  out["measurements"] = arrays[2];
   out["summary"] = summary;
   out["finished"] = run.metrics.finished;
   return out;
 }
 
 py::dict track(const PyReference& ref, const std::string& tracker, const std::string& plant,
-               const std::string& actuators, std::uint64_t seed, double time_limit) {
+               const std::string& sensors, const std::string& actuators, std::uint64_t seed,
+               double time_limit) {
   const tracking::TrackerConfig config = ref.robot.trackerConfig();
   auto trk = tracking::makeTracker(tracking::parseTrackerKind(tracker), config, ref.reference);
-  const TrackSettings settings{plant, actuators, seed, time_limit};
+  const TrackSettings settings{plant, sensors, actuators, seed, time_limit};
   eval::TrackingRun run;
   {
     py::gil_scoped_release release;
@@ -116,7 +139,8 @@ py::dict track(const PyReference& ref, const std::string& tracker, const std::st
 }
 
 py::dict replay(const py::object& path, const py::object& robot, const std::string& tracker,
-                const std::string& plant, const std::string& actuators, std::uint64_t seed,
+                const std::string& plant, const std::string& sensors,
+                const std::string& actuators, std::uint64_t seed,
                 bool repair, double speed_margin, double max_step, double max_yaw_step,
                 double time_limit) {
   const std::string file = py::module_::import("os").attr("fspath")(path).cast<std::string>();
@@ -148,7 +172,7 @@ py::dict replay(const py::object& path, const py::object& robot, const std::stri
   }
   const PyReference ref{robot_config, *timed};
   auto trk = tracking::makeTracker(tracking::parseTrackerKind(tracker), config, ref.reference);
-  const TrackSettings settings{plant, actuators, seed, time_limit};
+  const TrackSettings settings{plant, sensors, actuators, seed, time_limit};
   eval::TrackingRun run;
   {
     py::gil_scoped_release release;
@@ -345,10 +369,10 @@ status 'error_invalid_input' and a stop command).
                         "fallbacks_geometric"_a = s.fallbacks_geometric, "resteers"_a = s.resteers);
       });
 
-  m.def("_track", &track, "reference"_a, "tracker"_a = "ipopt", "plant"_a = "kinematic",
-        "actuators"_a = "robot", "seed"_a = 0, "time_limit"_a = 0.0);
+  m.def("_track", &track, "reference"_a, "tracker"_a = "ipopt", "plant"_a = "mujoco",
+        "sensors"_a = "default", "actuators"_a = "robot", "seed"_a = 0, "time_limit"_a = 0.0);
   m.def("_replay", &replay, "path"_a, "robot"_a = py::none(), "tracker"_a = "ipopt",
-        "plant"_a = "kinematic", "actuators"_a = "robot", "seed"_a = 0, "repair"_a = false,
+        "plant"_a = "kinematic", "sensors"_a = "ideal", "actuators"_a = "robot", "seed"_a = 0, "repair"_a = false,
         "speed_margin"_a = 0.1, "max_step"_a = 1.0, "max_yaw_step"_a = 0.7853981633974483,
         "time_limit"_a = 0.0);
 }

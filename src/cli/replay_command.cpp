@@ -30,6 +30,7 @@ struct ReplayArgs {
   std::uint64_t seed = 0;
   bool repair = false, strict_columns = false;
   bool json = false, quiet = false, no_plot = false;
+  std::string sensors = "ideal";  // the offline conversion runs on the controller's model
 };
 
 nlohmann::json repairsJson(const io::RecordedPathRepairs& r) {
@@ -109,6 +110,11 @@ int runReplay(const ReplayArgs& a) {
   eval::RunOptions opt;
   opt.actuators = act;
   opt.seed = a.seed;
+  try {
+    opt.sensors = sim::sensorOptions(sim::parseSensorPreset(a.sensors));
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("--sensors: ") + e.what());
+  }
   ProgressLine bar("replay", a.quiet || a.json);
   opt.on_progress = [&bar](double f) { bar.update(f); };
   const eval::TrackingRun run = eval::runTracking(*tracker, *ref, config, opt);
@@ -120,6 +126,8 @@ int runReplay(const ReplayArgs& a) {
   summary["path"] = a.path;
   summary["robot"] = {{"name", robot.name}, {"file", a.robot.empty() ? "(built-in paper robot)" : a.robot}};
   summary["actuators"] = a.actuators;
+  summary["plant"] = "kinematic";
+  summary["sensors"] = a.sensors;
   summary["seed"] = a.seed;
   summary["input"] = {{"rows", recorded.poses.size()},
                       {"timed", recorded.timed()},
@@ -210,7 +218,12 @@ void addReplayCommand(CLI::App& app, int& exit_code) {
                   "simulated actuators: ideal, default, or robot (the robot file's)")
       ->check(CLI::IsMember({"ideal", "default", "robot"}))
       ->capture_default_str();
-  sub->add_option("--seed", a->seed, "seed of the actuator noise")->capture_default_str();
+  sub->add_option("--seed", a->seed, "seed of the actuator and sensor noise")->capture_default_str();
+  sub->add_option("--sensors", a->sensors,
+                  "what the tracker measures of the kinematic plant: ideal (the truth) or "
+                  "default (docs/plant.md)")
+      ->check(CLI::IsMember({"ideal", "default"}))
+      ->capture_default_str();
   sub->add_flag("--repair", a->repair,
                 "fix the repairable problems (docs/replay.md), count and report each");
   sub->add_flag("--strict-columns", a->strict_columns,

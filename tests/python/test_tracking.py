@@ -87,6 +87,11 @@ def test_track_equals_the_cli(tmp_path):
     assert got.shape[0] == expected.shape[0]
     for k, name in enumerate(fourws.TRAJECTORY_COLUMNS):
         np.testing.assert_allclose(got[:, k], expected[name], rtol=1e-9, atol=1e-11, err_msg=name)
+    expected_m = np.genfromtxt(run / "measurements.csv", delimiter=",", names=True)
+    assert expected_m.dtype.names == fourws.MEASUREMENTS_COLUMNS
+    for k, name in enumerate(fourws.MEASUREMENTS_COLUMNS):
+        np.testing.assert_allclose(res.measurements[:, k], expected_m[name], rtol=1e-9,
+                                   atol=1e-11, err_msg=name)
     cli_metrics = json.loads((run / "summary.json").read_text())["metrics"]
     timing = {"solve_p50", "solve_p99", "solve_max", "step_max"}
     for key, value in cli_metrics.items():
@@ -94,9 +99,23 @@ def test_track_equals_the_cli(tmp_path):
             assert res.summary["metrics"][key] == value, key
 
 
-def test_track_on_mujoco_is_not_yet_supported():
-    with pytest.raises(ValueError, match=r"plant = 'mujoco'.*not yet supported by track"):
-        fourws.track(l_path(), tracker="direct", plant="mujoco")
+def test_track_on_both_plants_sees_measurements():
+    mj = fourws.track(l_path(), tracker="nlopt")  # the defaults: MuJoCo, default sensors
+    assert mj.finished
+    assert mj.summary["plant"] == "mujoco" and mj.summary["sensors"] == "default"
+    util = [fourws.TRAJECTORY_COLUMNS.index(f"utilization{w}") for w in "1234"]
+    assert mj.trajectory[:, util].max() > 0.0  # tyres on a floor
+    xy = [fourws.TRAJECTORY_COLUMNS.index(c) for c in ("x", "y")]
+    assert np.abs(mj.measurements[:, xy] - mj.trajectory[:, xy]).max() > 1e-4  # not the truth
+    kin = fourws.track(l_path(), tracker="nlopt", plant="kinematic", sensors="ideal")
+    assert kin.finished
+    assert kin.trajectory[:, util].max() == 0.0
+    np.testing.assert_array_equal(kin.measurements[:, xy], kin.trajectory[:, xy])
+
+
+def test_track_bad_settings_name_the_field():
+    with pytest.raises(ValueError, match=r"sensors = 'perfect'"):
+        fourws.track(l_path(), tracker="direct", sensors="perfect")
     with pytest.raises(ValueError, match=r"plant = 'gazebo'"):
         fourws.track(l_path(), tracker="direct", plant="gazebo")
     with pytest.raises(ValueError, match=r"actuators = 'perfect'"):
