@@ -7,6 +7,9 @@ add_library(fourws_planning
   restarting_planner.cpp
   turning_radius.cpp
   benchmark_suite.cpp
+  corner_smoothing.cpp
+  heading_profile.cpp
+  pose_path_check.cpp
 )
 add_library(fourws::planning ALIAS fourws_planning)
 set_target_properties(fourws_planning PROPERTIES EXPORT_NAME planning OUTPUT_NAME fourws_planning)

@@ -15,6 +15,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "fourws/angles.hpp"
+#include "fourws/planning/corner_smoothing.hpp"
 #include "ompl_setup.hpp"
 
 namespace fourws::planning {
@@ -85,6 +86,69 @@ std::string poseProblem(const maps::FootprintChecker& body, const maps::Footprin
   return "";
 }
 
+// The planned positions with rounded corners (or, failing that, as planned) and new headings
+// (chooseHeadings); false with the reason when no free profile is found.
+bool applyHeadings(const PlanRequest& rq, const maps::FootprintChecker& planning, double step, PlanResult& result,
+                   std::string& why) {
+  std::vector<Eigen::Vector2d> poly;
+  for (const Pose2& p : result.waypoints) poly.emplace_back(p.x, p.y);
+  HeadingProblem hp;
+  hp.start_yaw = rq.start.yaw;
+  hp.goal_yaw = rq.goal.yaw;
+  hp.mode = rq.heading;
+  hp.geometry = rq.geometry;
+  hp.limits = rq.limits;
+  hp.spacing = rq.interpolation_spacing;
+  CornerSmoothingOptions corners;
+  corners.spacing = rq.interpolation_spacing;
+  const auto use = [&](HeadingProfile& profile, bool round) {
+    result.path = std::move(profile.poses);
+    result.heading = toString(rq.heading);
+    result.corners_smoothed = round;
+  };
+  if (rq.smooth_corners) {
+    // Where the headings cannot follow the arcs, halve them and try again; at most 3 tries.
+    std::vector<double> caps;
+    for (int attempt = 0; attempt < 3; ++attempt) {
+      const RoundedPath rp = roundCorners(poly, planning, corners, caps);
+      hp.positions = rp.points;
+      HeadingProfile profile = chooseHeadings(hp, planning, step);
+      bool any_arc = false;
+      for (double r : rp.radius) any_arc = any_arc || r > 0.0;
+      if (profile.ok) {
+        use(profile, any_arc);
+        return true;
+      }
+      why = profile.message;
+      if (!any_arc || profile.failed_at >= rp.points.size()) break;
+      if (caps.empty()) caps = rp.radius;
+      // Halve the arcs within 3 m of k, or every arc when the search died at its first step
+      // (the ways from the start and to the goal part somewhere unknown).
+      bool shrunk = false;
+      const bool everywhere = profile.failed_at <= 1;
+      for (std::size_t k = 0; k < rp.points.size(); ++k) {
+        const int c = rp.corner[k];
+        if (c < 0 || rp.radius[static_cast<std::size_t>(c)] <= 0.0) continue;
+        const double gap = (rp.points[k] - rp.points[std::min(profile.failed_at, rp.points.size() - 1)]).norm();
+        if ((everywhere || gap < 3.0) && caps[static_cast<std::size_t>(c)] >= rp.radius[static_cast<std::size_t>(c)]) {
+          caps[static_cast<std::size_t>(c)] = 0.5 * rp.radius[static_cast<std::size_t>(c)];
+          shrunk = true;
+        }
+      }
+      if (!shrunk) break;
+    }
+  }
+  corners.max_radius = 0.5 * corners.min_radius;  // no arcs: the corners as planned
+  hp.positions = smoothCorners(poly, planning, corners);
+  HeadingProfile profile = chooseHeadings(hp, planning, step);
+  if (profile.ok) {
+    use(profile, false);
+    return true;
+  }
+  why = profile.message;
+  return false;
+}
+
 }  // namespace
 
 const char* toString(PlanStatus status) {
@@ -148,7 +212,9 @@ PlanResult PathPlanner::plan(const PlanRequest& original, std::stop_token cancel
     // The whole call keeps to the budget: the planner stops `reserve` before its end, leaving
     // that for simplification (which runs at least one pass). Polled by the planner, the
     // condition also notes the first exact solution and honours the caller's cancel.
-    const double budget = request.time_budget;
+    const bool new_headings = request.motion == MotionModel::Omnidirectional && request.heading != HeadingMode::Free;
+    const double heading_reserve = new_headings ? std::min(0.1 * request.time_budget, 0.15) : 0.0;
+    const double budget = request.time_budget - heading_reserve;
     const double reserve = request.simplify ? std::clamp(0.1 * budget, 0.01, 0.5) : 0.0;
     const Clock::time_point t_solve = Clock::now();
     const double plan_until = budget - reserve - secondsSince(t_start);
@@ -179,7 +245,7 @@ PlanResult PathPlanner::plan(const PlanRequest& original, std::stop_token cancel
     if (status != ompl::base::PlannerStatus::EXACT_SOLUTION && status != ompl::base::PlannerStatus::APPROXIMATE_SOLUTION) {
       std::ostringstream os;
       if (status == ompl::base::PlannerStatus::TIMEOUT || status == ompl::base::PlannerStatus::UNKNOWN) {
-        os << "no path found by " << result.planner << " within " << budget << " s";
+        os << "no path found by " << result.planner << " within " << request.time_budget << " s";
         return finish(PlanStatus::NoPath, os.str());
       }
       os << result.planner << " failed: " << status.asString();
@@ -214,13 +280,28 @@ PlanResult PathPlanner::plan(const PlanRequest& original, std::stop_token cancel
     result.path = detail::interpolate(path, request.interpolation_spacing, rc, rho);
     for (std::size_t i = 0; i < path.getStateCount(); ++i) result.waypoints.push_back(detail::toPose(path.getState(i)));
     result.simplify_time = secondsSince(t_simplify);
+    result.heading = toString(HeadingMode::Free);
+    std::string note;
+    if (new_headings && exact) {
+      const Clock::time_point t_heading = Clock::now();
+      std::string why;
+      if (!applyHeadings(request, *planning_checker_, motionStep(), result, why)) {
+        if (request.heading != HeadingMode::Auto) {
+          result.path.clear();
+          result.heading_time = secondsSince(t_heading);
+          return finish(PlanStatus::Failed, why);
+        }
+        note = "; heading auto fell back to the planner's headings: " + why;
+      }
+      result.heading_time = secondsSince(t_heading);
+    }
     result.length = detail::translationLength(result.path);
     if (request.compute_clearance) {
       double c = std::numeric_limits<double>::infinity();
       for (const Pose2& p : result.path) c = std::min(c, checker_->clearance(p));
       result.min_clearance = c;
     }
-    if (exact) return finish(PlanStatus::Exact, "path found");
+    if (exact) return finish(PlanStatus::Exact, "path found" + note);
     std::ostringstream os;
     os << "approximate path only: it ends " << result.goal_distance << " (state-space distance) from the goal";
     return finish(PlanStatus::Approximate, os.str());

@@ -61,6 +61,8 @@ struct PlanArgs {
   double time = 1.0;
   std::uint32_t seed = 1;
   bool json = false, quiet = false, unknown_free = false, reeds_shepp = false, no_simplify = false;
+  std::string heading = planning::toString(planning::PlanRequest{}.heading);
+  bool sharp_corners = false;
   double turning_radius = 0.0;
   std::string max_steer = "30deg";
   double clearance_weight = 0.0, spacing = 0.05, range = planning::PlanRequest{}.range;
@@ -87,6 +89,10 @@ int runPlan(const PlanArgs& a) {
   rq.simplify = !a.no_simplify;
   rq.interpolation_spacing = a.spacing;
   rq.range = a.range;
+  rq.heading = planning::parseHeadingMode(a.heading);
+  rq.smooth_corners = !a.sharp_corners;
+  rq.geometry = robot.geometry;
+  rq.limits = robot.limits;
   if (a.reeds_shepp) {
     rq.motion = planning::MotionModel::ReedsShepp;
     rq.min_turning_radius = a.turning_radius > 0.0
@@ -134,6 +140,9 @@ int runPlan(const PlanArgs& a) {
         {"waypoints", r.waypoints.size()},
         {"goal_distance", num(r.goal_distance)},
         {"simplified", r.simplified},
+        {"heading", r.heading},
+        {"corners_smoothed", r.corners_smoothed},
+        {"heading_time", r.heading_time},
         {"footprint", {{"length", footprint.length()}, {"width", footprint.width()}, {"margin", footprint.margin()}}},
         {"motion_inflation", planner.motionInflation()},
         {"motion", a.reeds_shepp ? "reeds_shepp" : "omnidirectional"},
@@ -150,7 +159,8 @@ int runPlan(const PlanArgs& a) {
     std::cout << planning::toString(r.status) << ": " << r.message << "\n";
     if (have_path) {
       std::cout << std::fixed << std::setprecision(3) << "  planner " << r.planner << ", length " << r.length
-                << " m, " << r.path.size() << " poses, min clearance " << r.min_clearance << " m\n"
+                << " m, " << r.path.size() << " poses, min clearance " << r.min_clearance << " m, heading "
+                << r.heading << (r.corners_smoothed ? " (corners rounded)" : "") << "\n"
                 << "  first solution " << r.first_solution_time << " s, solve " << r.solve_time << " s, total "
                 << r.total_time << " s\n  wrote " << a.out << "\n";
     }
@@ -192,6 +202,11 @@ void addPlanCommand(CLI::App& app, int& exit_code) {
   sub->add_option("--clearance-weight", a->clearance_weight, "weight of the clearance term in the objective")
       ->capture_default_str();
   sub->add_flag("--no-simplify", a->no_simplify, "keep the planner's raw path");
+  sub->add_option("--heading", a->heading,
+                  "headings along the planned positions: auto (fewest flips and least time), tangent (face the "
+                  "travel direction), fixed (the start heading, crab), free (the SE(2) planner's own)")
+      ->capture_default_str();
+  sub->add_flag("--sharp-corners", a->sharp_corners, "do not round the position path's corners into arcs");
   sub->add_option("--spacing", a->spacing, "output pose spacing (m)")->capture_default_str();
   sub->add_option("--range", a->range, "steering range of RRTConnect and RRTConnectRestarts (m, 0 = OMPL's default)")
       ->capture_default_str();

@@ -33,7 +33,10 @@ PlanAndTrack PlanAndTrack::fromFiles(const std::string& robot_yaml, const std::s
 
 planning::PlanResult PlanAndTrack::plan(const planning::PlanRequest& request,
                                         std::stop_token cancel) const {
-  return planner_->plan(request, std::move(cancel));
+  planning::PlanRequest rq = request;  // headings are chosen for this robot's wheels
+  rq.geometry = robot_.geometry;
+  rq.limits = robot_.limits;
+  return planner_->plan(rq, std::move(cancel));
 }
 
 ReferenceResult PlanAndTrack::reference(const std::vector<Pose2>& path) const {

@@ -5,6 +5,7 @@ add_executable(fourws_planning_tests
   test_path_planner.cpp
   test_planner_outcomes.cpp
   test_planner_cancel.cpp
+  test_heading_profile.cpp
 )
 target_compile_definitions(fourws_planning_tests PRIVATE
   FOURWS_SHARED_MAPS_DIR="${PROJECT_SOURCE_DIR}/../shared/maps"

@@ -7,6 +7,7 @@
 #include <stop_token>
 
 #include "fourws/maps/footprint_checker.hpp"
+#include "fourws/planning/heading_profile.hpp"
 #include "fourws/planning/plan_result.hpp"
 #include "fourws/planning/planner_type.hpp"
 
@@ -40,6 +41,16 @@ struct PlanRequest {
   double range = 1.0;
   double interpolation_spacing = 0.05;  ///< m between output poses (also bounds rotation), > 0
   bool compute_clearance = true;        ///< fill PlanResult::min_clearance (exact, slower)
+  /// Omnidirectional only: how the output's headings are chosen after the positions are
+  /// planned (heading_profile.hpp). Auto (default) falls back to the planner's own headings
+  /// (Free) where no free profile is found; Tangent and Fixed fail the plan instead.
+  HeadingMode heading = HeadingMode::Auto;
+  /// With a heading mode other than Free: round the position path's corners into arcs first
+  /// (smoothCorners), falling back to the corners where no free heading profile fits the arcs.
+  bool smooth_corners = true;
+  /// The robot whose wheels the heading profile is chosen for (its cost model and branches).
+  RobotGeometry geometry = RobotGeometry::paper();
+  RobotLimits limits{};
 };
 
 /// Plans collision-free paths for a footprint on one map.
@@ -51,8 +62,12 @@ struct PlanRequest {
 /// checked state, so the grown footprints cover the whole swept area: no cell can be skipped.
 /// Sampling is guided: three quarters of the samples fall within the circumscribed radius of the
 /// shortest grid path of the inscribed disk (maps up to 4 M cells), the rest are uniform.
-/// Simplified paths are re-validated segment by segment (falling back to the raw path) and the
-/// output poses are interpolated along the validated motions.
+/// Simplified paths are re-validated segment by segment (falling back to the raw path). With
+/// heading Free the output poses are interpolated along the validated motions; otherwise the
+/// positions of the validated path have their corners rounded (smoothCorners) and get new
+/// headings (chooseHeadings), every pose and motion re-checked with planningChecker() at
+/// motionStep() (posesFree). The planner and shortcutting stop early enough to leave
+/// min(10 % of the budget, 0.15 s) for that stage.
 ///
 /// OMPL's seed and log are process-wide: plan() holds one process-wide mutex while it seeds
 /// (ompl::RNG::setSeed(seed) before creating the planner; OMPL 1.5.2 logs a complaint when

@@ -41,6 +41,10 @@ struct PlanResult {
   double length = 0.0;         ///< m travelled by the body origin along `path`
   double min_clearance = std::numeric_limits<double>::quiet_NaN();  ///< m, footprint to obstacles
   bool simplified = false;     ///< the simplified path passed re-validation and is used
+  /// The heading mode of `path` ("free" when auto found no free profile, see message).
+  std::string heading;
+  bool corners_smoothed = false;  ///< the path's corners were rounded into arcs
+  double heading_time = 0.0;   ///< seconds in corner smoothing and the heading profile
 
   bool solved() const { return status == PlanStatus::Exact; }
 };

@@ -1,0 +1,72 @@
+#pragma once
+/// @file heading_profile.hpp
+/// Headings for planned body-origin positions: a 4WS robot chooses where it goes and where it
+/// faces separately.
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "fourws/angles.hpp"
+#include "fourws/geometry.hpp"
+#include "fourws/limits.hpp"
+#include "fourws/maps/footprint_checker.hpp"
+#include "fourws/pose.hpp"
+
+namespace fourws::planning {
+
+enum class HeadingMode {
+  Auto,     ///< chosen for the fewest flips and least time (chooseHeadings)
+  Tangent,  ///< facing the travel direction, turning in place at the ends (car-like)
+  Fixed,    ///< the start heading throughout, turning in place at the end (crab)
+  Free,     ///< the planner's own headings (the SE(2) planner samples them freely)
+};
+
+/// "auto", "tangent", "fixed", "free".
+const char* toString(HeadingMode mode);
+/// @throws std::invalid_argument naming the bad name and the valid ones.
+HeadingMode parseHeadingMode(const std::string& name);
+
+struct HeadingProblem {
+  std::vector<Eigen::Vector2d> positions;  ///< body origin, consecutive points <= spacing apart
+  double start_yaw = 0.0, goal_yaw = 0.0;
+  HeadingMode mode = HeadingMode::Auto;    ///< Auto, Tangent or Fixed
+  RobotGeometry geometry = RobotGeometry::paper();
+  RobotLimits limits{};
+  /// A wheel keeps its drive branch until it is this far outside the steering range (the
+  /// reference's rule, tracking::TrackerConfig::flip_hysteresis), rad >= 0.
+  double flip_hysteresis = degToRad(3.0);
+  double spacing = 0.05;  ///< m, > 0: position spacing of the output; rotation <= spacing / r_c
+};
+
+struct HeadingProfile {
+  bool ok = false;
+  std::string message;       ///< why not, when !ok
+  std::vector<Pose2> poses;  ///< from (positions[0], start_yaw) to (positions.back(), goal_yaw)
+  int flips = 0;             ///< drive-branch changes the profile needs (Auto: predicted)
+  int turns_in_place = 0;    ///< at the ends and at corners
+  /// Auto without a profile: the first position no free state of the search reaches (the
+  /// last position when no state there can turn onto the goal; positions.size() when the
+  /// search got through and the final check failed).
+  std::size_t failed_at = 0;
+};
+
+/// Headings along the positions. Auto: a shortest path over (position index, heading on a grid
+/// of 2.5 deg or finer anchored at start_yaw, each wheel's drive branch), the heading changing by
+/// at most two grid steps per position step (1.75 rad/m at 5 cm); cost = the time at v_max of the largest wheel
+/// travel (rotation makes the outer wheels travel farther), plus per branch change (a flip: the
+/// whole robot stops, its wheels turn by pi) the time to stop, re-steer and speed up again,
+/// plus turning in place (stop, re-steer twice, rotate at v_max of the wheels): at the start,
+/// at the end where the heading grid misses the goal (a goal within half a grid step is met by
+/// a ramp over the last steps), and at corners (positions where the direction turns by more
+/// than 10 deg). Positions farther than r_c + 1.5 cells + spacing from every blocked cell skip
+/// the collision checks (any heading is free there). The chosen headings are then smoothed (moving average) where that stays free.
+/// Every state and every motion between consecutive poses is checked with `checker` at
+/// motionPieces(step) (posesFree); a profile that is not free is never returned (ok false).
+/// Deterministic. @throws std::invalid_argument for an empty position list, mode Free,
+/// non-finite values or a non-positive spacing or step.
+HeadingProfile chooseHeadings(const HeadingProblem& problem, const maps::FootprintChecker& checker,
+                              double step);
+
+}  // namespace fourws::planning

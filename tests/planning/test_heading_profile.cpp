@@ -1,0 +1,227 @@
+// Headings chosen after the positions (heading_profile.hpp) and rounded corners
+// (corner_smoothing.hpp): every output re-checked by a brute-force rectangle test that shares
+// no code with maps::FootprintChecker or OMPL.
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "fourws/planning/corner_smoothing.hpp"
+#include "fourws/planning/heading_profile.hpp"
+#include "fourws/planning/pose_path_check.hpp"
+#include "planning_test_util.hpp"
+
+namespace fourws::planning {
+namespace {
+
+using test::posesFreeBruteForce;
+using Vec = Eigen::Vector2d;
+
+// w x h m at 0.05 m, walls where `wall(x, y)` (cell centres).
+template <class F>
+maps::OccupancyGrid gridOf(double w, double h, F wall) {
+  const int W = static_cast<int>(std::lround(w / 0.05)), H = static_cast<int>(std::lround(h / 0.05));
+  std::vector<std::int8_t> v(static_cast<std::size_t>(W * H), 0);
+  for (int j = 0; j < H; ++j)
+    for (int i = 0; i < W; ++i)
+      if (wall((i + 0.5) * 0.05, (j + 0.5) * 0.05)) v[static_cast<std::size_t>(j * W + i)] = 100;
+  return maps::OccupancyGrid(W, H, 0.05, {0.0, 0.0}, v);
+}
+
+// An L-shaped corridor 1.5 m wide: east along y in [1, 2.5], then north along x in [6, 7.5].
+maps::OccupancyGrid lCorridor() {
+  return gridOf(9.0, 9.0, [](double x, double y) {
+    const bool east = x > 0.5 && x < 7.5 && y > 1.0 && y < 2.5;
+    const bool north = x > 6.0 && x < 7.5 && y > 1.0 && y < 8.5;
+    return !(east || north);
+  });
+}
+
+std::vector<Vec> polyline(std::initializer_list<Vec> pts, double spacing) {
+  std::vector<Vec> out{*pts.begin()};
+  for (auto it = pts.begin() + 1; it != pts.end(); ++it) {
+    const Vec a = out.back(), b = *it;
+    const int n = static_cast<int>(std::ceil((b - a).norm() / spacing));
+    for (int k = 1; k <= n; ++k) out.push_back(a + (b - a) * (static_cast<double>(k) / n));
+  }
+  return out;
+}
+
+double length(const std::vector<Vec>& p) {
+  double l = 0.0;
+  for (std::size_t k = 1; k < p.size(); ++k) l += (p[k] - p[k - 1]).norm();
+  return l;
+}
+
+TEST(HeadingMode, NamesRoundTripAndBadNamesThrow) {
+  for (HeadingMode m : {HeadingMode::Auto, HeadingMode::Tangent, HeadingMode::Fixed, HeadingMode::Free})
+    EXPECT_EQ(parseHeadingMode(toString(m)), m);
+  EXPECT_THROW(parseHeadingMode("Auto"), std::invalid_argument);
+}
+
+TEST(ChooseHeadings, RejectsBadProblems) {
+  const maps::OccupancyGrid g = lCorridor();
+  const maps::FootprintChecker c(g, maps::Footprint::paperRobot());
+  HeadingProblem p;
+  EXPECT_THROW(chooseHeadings(p, c, 0.05), std::invalid_argument);  // no positions
+  p.positions = {{1.5, 1.75}, {1.55, 1.75}};
+  p.mode = HeadingMode::Free;
+  EXPECT_THROW(chooseHeadings(p, c, 0.05), std::invalid_argument);
+  p.mode = HeadingMode::Auto;
+  p.spacing = 0.0;
+  EXPECT_THROW(chooseHeadings(p, c, 0.05), std::invalid_argument);
+  p.spacing = 0.05;
+  EXPECT_THROW(chooseHeadings(p, c, -1.0), std::invalid_argument);
+  p.positions[1].x() = NAN;
+  EXPECT_THROW(chooseHeadings(p, c, 0.05), std::invalid_argument);
+}
+
+// Round the L corridor's corner and face south-east at the start, north at the goal: auto's
+// profile (and fixed's or tangent's where they fit) is free by the brute-force check, begins
+// and ends at the given poses, keeps the spacing, and needs no flip.
+TEST(ChooseHeadings, AutoThroughAnLCorridorIsFreeWithoutFlips) {
+  const maps::OccupancyGrid g = lCorridor();
+  const maps::Footprint fp = maps::Footprint::paperRobot();
+  const maps::FootprintChecker planning(g, fp.inflated(0.025));
+  const std::vector<Vec> corner = polyline({{1.5, 1.75}, {6.75, 1.75}, {6.75, 7.5}}, 0.05);
+  const std::vector<Vec> round = smoothCorners(corner, planning);
+  EXPECT_LT(length(round), length(corner) - 0.1);
+  for (std::size_t k = 1; k < round.size(); ++k) EXPECT_LE((round[k] - round[k - 1]).norm(), 0.05 + 1e-9);
+  EXPECT_EQ(round.front(), corner.front());
+  EXPECT_EQ(round.back(), corner.back());
+  for (HeadingMode mode : {HeadingMode::Auto, HeadingMode::Fixed, HeadingMode::Tangent}) {
+    HeadingProblem p;
+    p.positions = round;
+    p.start_yaw = -0.3;
+    p.goal_yaw = 1.4;
+    p.mode = mode;
+    const HeadingProfile h = chooseHeadings(p, planning, 0.05);
+    if (mode != HeadingMode::Auto && !h.ok) continue;  // fixed or tangent may not fit the arc
+    ASSERT_TRUE(h.ok) << toString(mode) << ": " << h.message;
+    EXPECT_TRUE(posesFreeBruteForce(g, fp, h.poses)) << toString(mode);
+    EXPECT_NEAR(h.poses.front().yaw, -0.3, 1e-12);
+    EXPECT_NEAR(angleDiff(h.poses.back().yaw, 1.4), 0.0, 1e-12);
+    EXPECT_NEAR(h.poses.back().x, 6.75, 1e-12);
+    const double rc = fp.inflated(0.025).circumscribedRadius();
+    for (std::size_t k = 1; k < h.poses.size(); ++k) {
+      const Pose2 &a = h.poses[k - 1], &b = h.poses[k];
+      EXPECT_LE(std::hypot(b.x - a.x, b.y - a.y), 0.05 + 1e-9);
+      EXPECT_LE(rc * std::abs(angleDiff(b.yaw, a.yaw)), 0.05 + 1e-9);
+    }
+    if (mode == HeadingMode::Auto) {
+      EXPECT_EQ(h.flips, 0);
+    }
+  }
+}
+
+// A body that fits the corridor only lengthwise: 1.3 m long, 0.6 m wide in a 0.9 m corridor.
+// Fixed and tangent collide somewhere (reported, never returned); auto finds the way or says so.
+TEST(ChooseHeadings, NeverReturnsACollidingProfile) {
+  const maps::OccupancyGrid g = gridOf(8.0, 8.0, [](double x, double y) {
+    const bool east = x > 0.3 && x < 7.7 && y > 1.0 && y < 1.9;
+    const bool open = x > 4.0 && x < 7.7 && y > 1.0 && y < 7.7;
+    return !(east || open);
+  });
+  const maps::Footprint fp(1.3, 0.6, 0.0);
+  const maps::FootprintChecker c(g, fp.inflated(0.025));
+  HeadingProblem p;
+  p.positions = polyline({{1.0, 1.45}, {5.5, 1.45}, {5.5, 6.0}}, 0.05);
+  p.start_yaw = 0.0;
+  p.goal_yaw = 0.0;
+  p.mode = HeadingMode::Fixed;
+  const HeadingProfile fixed = chooseHeadings(p, c, 0.05);
+  EXPECT_TRUE(fixed.ok) << fixed.message;  // lengthwise all the way, in the open at the corner
+  if (fixed.ok) {
+    EXPECT_TRUE(posesFreeBruteForce(g, fp, fixed.poses));
+  }
+  p.start_yaw = kPi / 2;  // sideways in the narrow corridor: no profile can start there
+  for (HeadingMode mode : {HeadingMode::Auto, HeadingMode::Fixed, HeadingMode::Tangent}) {
+    p.mode = mode;
+    const HeadingProfile h = chooseHeadings(p, c, 0.05);
+    EXPECT_FALSE(h.ok) << toString(mode);
+    EXPECT_TRUE(h.poses.empty());
+    EXPECT_FALSE(h.message.empty());
+  }
+}
+
+// Seeded random boxes in a 12 m x 12 m field, random polyline of free points: whatever auto
+// returns is free by the brute-force check and exactly spans the given poses.
+TEST(ChooseHeadings, RandomFieldsGiveFreeProfilesOrNone) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  int solved = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    std::vector<std::array<double, 4>> boxes;
+    for (int b = 0; b < 6; ++b) {
+      const double x = 1.5 + 9.0 * U(rng), y = 1.5 + 9.0 * U(rng);
+      boxes.push_back({x, y, x + 0.3 + 1.2 * U(rng), y + 0.3 + 1.2 * U(rng)});
+    }
+    const maps::OccupancyGrid g = gridOf(12.0, 12.0, [&](double x, double y) {
+      for (const auto& b : boxes)
+        if (x > b[0] && x < b[2] && y > b[1] && y < b[3]) return true;
+      return false;
+    });
+    const maps::Footprint fp = maps::Footprint::paperRobot();
+    const maps::FootprintChecker c(g, fp.inflated(0.025));
+    std::vector<Vec> corners{{0.9, 0.9}};
+    for (int k = 0; k < 3; ++k) corners.push_back({1.0 + 10.0 * U(rng), 1.0 + 10.0 * U(rng)});
+    std::vector<Vec> pts{corners[0]};
+    for (std::size_t k = 1; k < corners.size(); ++k) {
+      const auto piece = polyline({corners[k - 1], corners[k]}, 0.05);
+      pts.insert(pts.end(), piece.begin() + 1, piece.end());
+    }
+    HeadingProblem p;
+    p.positions = smoothCorners(pts, c);
+    p.start_yaw = 2.0 * kPi * U(rng) - kPi;
+    p.goal_yaw = 2.0 * kPi * U(rng) - kPi;
+    const HeadingProfile h = chooseHeadings(p, c, 0.05);
+    if (!h.ok) continue;
+    ++solved;
+    EXPECT_TRUE(posesFreeBruteForce(g, fp, h.poses)) << "trial " << trial;
+    EXPECT_TRUE(posesFree(c, h.poses, 0.05));
+    EXPECT_NEAR(h.poses.front().x, 0.9, 1e-12);
+    EXPECT_NEAR(angleDiff(h.poses.back().yaw, p.goal_yaw), 0.0, 1e-12);
+  }
+  EXPECT_GT(solved, 0);
+}
+
+TEST(SmoothCorners, RejectsBadOptionsAndKeepsCornersWithoutRoom) {
+  const maps::OccupancyGrid g = lCorridor();
+  const maps::FootprintChecker c(g, maps::Footprint::paperRobot());
+  CornerSmoothingOptions o;
+  o.spacing = 0.0;
+  EXPECT_THROW(smoothCorners({{1, 1}, {2, 2}}, c, o), std::invalid_argument);
+  o.spacing = 0.05;
+  o.max_radius = 0.5 * o.min_radius;  // no arcs: the polyline as given, resampled
+  const std::vector<Vec> sharp = smoothCorners({{1.5, 1.75}, {6.75, 1.75}, {6.75, 7.5}}, c, o);
+  EXPECT_NEAR(length(sharp), 5.25 + 5.75, 1e-9);
+}
+
+// Planning with each heading mode on the warehouse demo problem: paths free by brute force,
+// and auto no worse than free in the flips the positions ask for.
+TEST(PlanHeadings, EveryModeOnTheWarehouseIsFreeByBruteForce) {
+  const maps::OccupancyGrid grid = test::projectMap("warehouse");
+  const PathPlanner planner(grid, maps::Footprint::paperRobot());
+  for (HeadingMode mode : {HeadingMode::Auto, HeadingMode::Tangent, HeadingMode::Fixed, HeadingMode::Free}) {
+    PlanRequest rq;
+    rq.start = {4.0, 3.35, 0.0};
+    rq.goal = {20.0, 10.95, kPi};
+    rq.time_budget = 0.3;
+    rq.heading = mode;
+    const PlanResult r = planner.plan(rq);
+    if (mode == HeadingMode::Auto || mode == HeadingMode::Free) {
+      ASSERT_EQ(r.status, PlanStatus::Exact) << toString(mode) << ": " << r.message;
+      EXPECT_EQ(r.heading, toString(mode));
+    }
+    if (r.status != PlanStatus::Exact) {
+      EXPECT_EQ(r.status, PlanStatus::Failed);
+      EXPECT_TRUE(r.path.empty());
+      continue;
+    }
+    EXPECT_TRUE(posesFreeBruteForce(grid, planner.checker().footprint(), r.path)) << toString(mode);
+    EXPECT_TRUE(test::pathIsFree(planner.checker(), r, rq.start, rq.goal, rq.interpolation_spacing));
+  }
+}
+
+}  // namespace
+}  // namespace fourws::planning
