@@ -154,16 +154,26 @@ class Search {
           const int j2 = mod(j + dj);
           if (!reach_[(k + 1) * static_cast<std::size_t>(H_) + static_cast<std::size_t>(j2)] || !moveFree(k, j, dj))
             continue;
-          Motion mo = motion(a, b, heading(j) + 0.5 * dj * dh_, dj * dh_);
+          Motion mo = motion(a, b, heading(j), dj * dh_);
           for (int m = 0; m < kMasks; ++m) {
             const double c0 = cur[idx(j, m)];
             if (!std::isfinite(c0)) continue;
             bool flipped = false;
             const int m2 = branches(mo, m, flipped);
             const double c = c0 + mo.ell * inv_v_ + (flipped ? flip_cost_ : 0.0);
-            if (c < next[idx(j2, m2)]) {
-              next[idx(j2, m2)] = c;
-              back[(k + 1) * S + idx(j2, m2)] = static_cast<std::int32_t>(idx(j, m));
+            const auto relax = [&](int to) {
+              if (c < next[idx(j2, to)]) {
+                next[idx(j2, to)] = c;
+                back[(k + 1) * S + idx(j2, to)] = static_cast<std::int32_t>(idx(j, m));
+              }
+            };
+            if (!flipped) {
+              relax(m2);
+            } else if (dj == 0) {
+              // A flip only as the whole robot's, without rotating: the wheels' angles are then
+              // equal and cross the range's end together (one stop, not one per wheel).
+              const int all = allFlipped(mo, m, m2);
+              if (all == (m ^ mo.moving)) relax(all);
             }
           }
         }
@@ -221,7 +231,10 @@ class Search {
       if (dj > H_ / 2) dj -= H_;
       yaw[k] = yaw[k - 1] + dj * dh_ + turn[k];
       const int ma = static_cast<int>(states[k - 1] % kMasks), mb = static_cast<int>(arrive[k] % kMasks);
-      if (ma != kUnset && ma != mb) ++flips;
+      if (ma != kUnset && ma != mb) {
+        ++flips;
+        flip_nodes_.push_back(k);
+      }
     }
     turns = turn;
     return yaw;
@@ -229,6 +242,7 @@ class Search {
 
   double endTurn() const { return end_turn_; }
   std::size_t failedAt() const { return failed_at_; }
+  const std::vector<std::size_t>& flipNodes() const { return flip_nodes_; }
   double gridStep() const { return dh_; }
 
  private:
@@ -238,20 +252,31 @@ class Search {
     double ell = 0.0;
     std::array<std::array<int, 3>, kWheels> next{};  // [wheel][from: 0, 1, unset]
     std::array<std::array<bool, 2>, kWheels> flip{};
+    std::array<std::array<bool, 2>, kWheels> fits{};  // within the range (+ hysteresis) on branch bit
+    int moving = 0;  // mask of the wheels that are not singular
   };
   std::size_t idx(int j, int m) const { return static_cast<std::size_t>(j) * kMasks + static_cast<std::size_t>(m); }
   int mod(int j) const { return ((j % H_) + H_) % H_; }
   double heading(int j) const { return headings_[static_cast<std::size_t>(mod(j))]; }
   double outside(double a) const { return std::max({lo_ - a, a - hi_, 0.0}); }
 
-  // The motion a -> b at mid heading `mid`, rotating by dth: its largest wheel travel, and each
+  // The motion from (a, yaw) to b, rotating by dth: its largest wheel travel, and each
   // wheel's branch by the reference's rule (keep the branch until the wheel is
   // flip_hysteresis outside the range and the other branch is nearer; a first choice as the
   // constrained algorithm's: cos >= 0 forward, unless backward is nearer a narrower range).
-  Motion motion(const Vec& a, const Vec& b, double mid, double dth) const {
-    const double c = std::cos(mid), s = std::sin(mid);
+  Motion motion(const Vec& a, const Vec& b, double yaw, double dth) const {
+    // The unit-time body twist carrying (a, yaw) to (b, yaw + dth) along an arc (the SE(2)
+    // logarithm, as the timed reference drives it).
+    const double c = std::cos(yaw), s = std::sin(yaw);
     const Vec d = b - a;
-    const double dx = c * d.x() + s * d.y(), dy = -s * d.x() + c * d.y();
+    const double px = c * d.x() + s * d.y(), py = -s * d.x() + c * d.y();
+    double S = 1.0 - dth * dth / 6.0, C = dth * (0.5 - dth * dth / 24.0);
+    if (std::abs(dth) >= 1e-4) {
+      S = std::sin(dth) / dth;
+      C = (1.0 - std::cos(dth)) / dth;
+    }
+    const double det = S * S + C * C;
+    const double dx = (S * px + C * py) / det, dy = (-C * px + S * py) / det;
     Motion mo;
     PerWheel<Vec> u{};
     for (int i = 0; i < kWheels; ++i) {
@@ -268,15 +293,30 @@ class Search {
       if (out[1 - first] < out[first]) first = 1 - first;
       mo.next[i][2] = first;
       const bool singular = u[i].norm() <= 1e-9 * std::max(mo.ell, 1e-12);
+      if (!singular) mo.moving |= 1 << i;
       for (int bit = 0; bit < 2; ++bit) {
         const double x = in[static_cast<std::size_t>(bit)];
         const double o_in = out[static_cast<std::size_t>(bit)], o_other = out[static_cast<std::size_t>(1 - bit)];
-        const bool flip = !singular && (x > hi_ + hyst || x < lo_ - hyst) && (o_other == 0.0 || o_other + hyst < o_in);
+        // Kept only well inside the reference's hysteresis (half of it), so that the smoothing
+        // afterwards cannot push a wheel over.
+        const bool flip = !singular && (x > hi_ + 0.5 * hyst || x < lo_ - 0.5 * hyst) && (o_other == 0.0 || o_other + hyst < o_in);
         mo.next[i][static_cast<std::size_t>(bit)] = flip ? 1 - bit : bit;
         mo.flip[i][static_cast<std::size_t>(bit)] = flip;
+        mo.fits[i][static_cast<std::size_t>(bit)] = singular || (x <= hi_ + hyst && x >= lo_ - hyst);
       }
     }
     return mo;
+  }
+
+  // At a flip the robot stands: every wheel whose other branch fits may flip with it (the
+  // reference's look-ahead then flips them at once instead of stopping again).
+  int allFlipped(const Motion& mo, int mask, int after) const {
+    int out = after;
+    for (std::size_t i = 0; i < kWheels; ++i) {
+      const int bit = (mask >> i) & 1;
+      if (((after >> i) & 1) == bit && mo.fits[i][static_cast<std::size_t>(1 - bit)]) out ^= 1 << i;
+    }
+    return out;
   }
 
   int branches(const Motion& mo, int mask, bool& flipped) const {
@@ -385,6 +425,7 @@ class Search {
   double dh_ = 0.0, lo_ = 0.0, hi_ = 0.0, flip_cost_ = 0.0, turn_cost_ = 0.0, inv_v_ = 1.0;
   double end_turn_ = 0.0;
   std::size_t failed_at_ = 0;
+  std::vector<std::size_t> flip_nodes_;
   std::vector<bool> open_;
   std::vector<double> headings_;
   std::vector<std::int8_t> node_, wide_node_, move_, reach_;  // caches (-1 unknown) and reach
@@ -446,6 +487,51 @@ std::vector<double> smoothed(std::vector<double> yaw, const std::vector<double>&
   return out;
 }
 
+// Whether the motion into node k (and its turn in place) is free.
+bool stepFree(const std::vector<Vec>& pos, const std::vector<double>& yaw, const std::vector<double>& turns,
+              std::size_t k, const maps::FootprintChecker& checker, double step) {
+  const double arrival = yaw[k] - turns[k];
+  std::vector<Pose2> q{{pos[k - 1].x(), pos[k - 1].y(), yaw[k - 1]}, {pos[k].x(), pos[k].y(), arrival}};
+  if (turns[k] != 0.0) {
+    const int n = std::max(1, static_cast<int>(std::ceil(std::abs(turns[k]) / 0.02)));
+    for (int i = 1; i <= n; ++i) q.push_back({pos[k].x(), pos[k].y(), arrival + turns[k] * i / n});
+  }
+  return posesFree(checker, q, step);
+}
+
+// The raw profile smoothed three times over +-10 steps (near-Gaussian: the rotation rate
+// changes gradually, so do the wheels' angles), blended back to the raw profile around the
+// flips (within 10 steps: a rotation there would part the wheels' angles, and the wheels
+// would flip one side at a time) and around the steps where the smoothed one collides
+// (within 15 steps, widening each round).
+std::vector<double> smoothedWhereFree(const std::vector<double>& raw, const std::vector<double>& turns,
+                                      const std::vector<std::size_t>& flips, const std::vector<Vec>& pos,
+                                      const maps::FootprintChecker& checker, double step) {
+  std::vector<double> smooth = smoothed(smoothed(smoothed(raw, turns, 10), turns, 10), turns, 10);
+  const std::size_t N = raw.size() - 1;
+  std::vector<double> weight(N + 1, 1.0), y = smooth;
+  for (int round = 0; round <= 6; ++round) {
+    std::vector<std::size_t> bad;
+    if (round == 0) {
+      bad = flips;
+    } else {
+      for (std::size_t k = 1; k <= N; ++k)
+        if (!stepFree(pos, y, turns, k, checker, step)) bad.push_back(k);
+      if (bad.empty()) return y;
+    }
+    const double reach = round == 0 ? 10.0 : 15.0 * round;
+    for (std::size_t b : bad) {
+      const std::size_t lo = b > static_cast<std::size_t>(reach) ? b - static_cast<std::size_t>(reach) : 0;
+      for (std::size_t k = lo; k <= std::min(N, b + static_cast<std::size_t>(reach)); ++k) {
+        const double d = std::abs(static_cast<double>(k) - static_cast<double>(b)) - 0.5;
+        weight[k] = std::min(weight[k], std::clamp(d / reach, 0.0, 1.0));
+      }
+    }
+    for (std::size_t k = 0; k <= N; ++k) y[k] = raw[k] + weight[k] * (smooth[k] - raw[k]);
+  }
+  return raw;
+}
+
 }  // namespace
 
 const char* toString(HeadingMode mode) {
@@ -505,7 +591,7 @@ HeadingProfile chooseHeadings(const HeadingProblem& p, const maps::FootprintChec
       const std::size_t M = std::min<std::size_t>(N, 20);
       for (std::size_t k = N - M + 1; k <= N; ++k) yaw[k] += e * static_cast<double>(k - (N - M)) / static_cast<double>(M);
     }
-    candidates.push_back(smoothed(yaw, turns, 10));
+    candidates.push_back(smoothedWhereFree(yaw, turns, search.flipNodes(), pos, checker, step));
     candidates.push_back(yaw);
   }
   for (const auto& yaw : candidates) {

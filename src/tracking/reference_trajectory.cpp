@@ -146,6 +146,18 @@ ReferenceTrajectory ReferenceTrajectory::build(const std::vector<Pose2>& poses,
     return (a > hi + hyst || a < lo - hyst) && (out_flip == 0.0 || out_flip + hyst < out);
   };
   const double singular = 1e-9;
+  // Segments from j on (at most 400) that wheel k drives on branch b without wanting a flip.
+  const auto branchRun = [&](const std::vector<PerWheel<Eigen::Vector2d>>& dirs, std::size_t j, std::size_t k,
+                             double b) {
+    std::size_t n = 0;
+    for (std::size_t q = j; q < M && n < 400; ++q, ++n) {
+      const Eigen::Vector2d v = b * dirs[q][k];
+      if (v.norm() <= singular * ref.segments_[q].ell) continue;
+      const Eigen::Vector2d w = -v;
+      if (wantsFlip(std::atan2(v.y(), v.x()), std::atan2(w.y(), w.x()))) break;
+    }
+    return n;
+  };
   std::vector<PerWheel<double>> seg_delta(M);
   std::vector<double> junction(M + 1, 0.0);  // largest angle change at node j within a leg
   std::vector<bool> stop(M + 1, false);
@@ -173,10 +185,21 @@ ReferenceTrajectory ReferenceTrajectory::build(const std::vector<Pose2>& poses,
       if (!new_leg) junction[j] = jump;
     }
     if (new_leg) {
+      bool forced = false;  // some wheel must flip here: the robot stops for pi anyway
+      for (int i = 0; i < kWheels && j > 0; ++i) {
+        const auto k = static_cast<std::size_t>(i);
+        forced = forced || (branch[k] != 0.0 && wdir[j][k].norm() > singular * scale &&
+                            wantsFlip(angleIn(i, branch[k]), angleIn(i, -branch[k])));
+      }
       for (int i = 0; i < kWheels; ++i) {
         const auto k = static_cast<std::size_t>(i);
         const Eigen::Vector2d& v = wdir[j][k];
-        if (j == 0 || branch[k] == 0.0) {
+        if (forced && branch[k] != 0.0 && v.norm() > singular * scale &&
+            !wantsFlip(angleIn(i, branch[k]), angleIn(i, -branch[k])) && outside(angleIn(i, -branch[k])) == 0.0 &&
+            branchRun(wdir, j, k, -branch[k]) > branchRun(wdir, j, k, branch[k])) {
+          // Look-ahead: a wheel that would flip a little later flips in this stop instead.
+          branch[k] = -branch[k];
+        } else if (j == 0 || branch[k] == 0.0) {
           // The constrained algorithm's choice (kinematics.md): cos >= 0 keeps the heading;
           // the other branch where that one is nearer to a narrower range.
           branch[k] = v.x() >= 0.0 ? 1.0 : -1.0;

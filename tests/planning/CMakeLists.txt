@@ -15,6 +15,11 @@ target_link_libraries(fourws_planning_tests PRIVATE fourws::planning GTest::gtes
 # Under the asan-ubsan preset: full malloc stacks through OMPL (built without frame pointers)
 # so that tests/sanitizers/lsan.supp can name the known leak in OMPL's LazyPRM. Ignored
 # without AddressSanitizer.
+# The timed reference (fourws::tracking) through rounded corners.
+add_executable(fourws_smoothed_reference_tests test_smoothed_reference.cpp)
+target_link_libraries(fourws_smoothed_reference_tests PRIVATE fourws::planning fourws::tracking GTest::gtest_main fourws_warnings)
+gtest_discover_tests(fourws_smoothed_reference_tests DISCOVERY_TIMEOUT 60)
+
 gtest_discover_tests(fourws_planning_tests DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::fast_unwind_on_malloc=0")
 

@@ -47,7 +47,9 @@ struct ReferenceLeg {
 /// limit on the largest wheel speed, the steering rate between consecutive segments
 /// (each segment lasts at least max_i |delta change| / rate at either end), a stop wherever a
 /// wheel's branch must change (a flip, or a cusp) or the angles jump by more than
-/// resteer_angle, and a dwell there to re-steer (trapezoidal in rate and acceleration). The
+/// resteer_angle, and a dwell there to re-steer (at a flip, every other wheel whose other
+/// branch is in range and would keep it longer, looking up to 400 segments ahead, flips in
+/// the same stop instead of stopping again later) (trapezoidal in rate and acceleration). The
 /// duration is the time-optimal bound the benchmark compares completion times against.
 /// @code
 ///   auto ref = ReferenceTrajectory::fromPath(poses, TrackerConfig{});
