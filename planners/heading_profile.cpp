@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <chrono>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -18,7 +19,7 @@ using Vec = Eigen::Vector2d;
 constexpr int kUnset = 16;   // no drive branch chosen yet (before the first motion)
 constexpr int kMasks = 17;   // 16 branch masks (bit i: wheel i drives backwards) + unset
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr int kMaxStep = 2;  // heading grid steps per position step
+constexpr int kMaxStep = 3;  // heading grid steps per position step
 
 // Rest-to-rest steering time under a rate and acceleration limit.
 double steerTime(double angle, double rate, double accel) {
@@ -39,6 +40,8 @@ void validate(const HeadingProblem& p, double step) {
     os << "spacing = " << p.spacing << ": must be finite and > 0 (m)";
   } else if (!std::isfinite(step) || !(step > 0.0)) {
     os << "step = " << step << ": must be finite and > 0 (m)";
+  } else if (!(p.time_limit > 0.0)) {
+    os << "time_limit = " << p.time_limit << ": must be > 0 (s)";
   } else if (!std::isfinite(p.flip_hysteresis) || p.flip_hysteresis < 0.0) {
     os << "flip_hysteresis = " << p.flip_hysteresis << ": must be finite and >= 0 (rad)";
   } else {
@@ -186,6 +189,10 @@ class Search {
         return {};
       }
       if (k + 1 < N && corner(k + 1)) turnInPlace(k + 1, cur, back, S);
+      if (k % 64 == 0 && late()) {
+        timed_out_ = true;
+        return {};
+      }
     }
     // The end: a ramp onto the goal within half a grid step, else a free turn in place.
     double best = kInf;
@@ -242,6 +249,10 @@ class Search {
 
   double endTurn() const { return end_turn_; }
   std::size_t failedAt() const { return failed_at_; }
+  bool timedOut() const { return timed_out_; }
+  bool late() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count() > p_.time_limit;
+  }
   const std::vector<std::size_t>& flipNodes() const { return flip_nodes_; }
   double gridStep() const { return dh_; }
 
@@ -425,6 +436,8 @@ class Search {
   double dh_ = 0.0, lo_ = 0.0, hi_ = 0.0, flip_cost_ = 0.0, turn_cost_ = 0.0, inv_v_ = 1.0;
   double end_turn_ = 0.0;
   std::size_t failed_at_ = 0;
+  bool timed_out_ = false;
+  std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
   std::vector<std::size_t> flip_nodes_;
   std::vector<bool> open_;
   std::vector<double> headings_;
@@ -573,10 +586,40 @@ HeadingProfile chooseHeadings(const HeadingProblem& p, const maps::FootprintChec
     }
     candidates.push_back(yaw);
   } else {
-    Search search(p, checker, step);
-    std::vector<double> yaw = search.run(out.flips, turns);
+    // Long paths are searched on every stride-th position (at most ~150k position-heading
+    // cells), the headings in between interpolated.
+    const std::size_t stride = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil((N + 1) * 144.0 / 150000.0)));
+    std::vector<std::size_t> at;
+    for (std::size_t k = 0; k < N; k += stride) at.push_back(k);
+    at.push_back(N);
+    HeadingProblem sub = p;
+    sub.positions.clear();
+    for (std::size_t k : at) sub.positions.push_back(pos[k]);
+    sub.spacing = p.spacing * static_cast<double>(stride);
+    Search search(sub, checker, step);
+    std::vector<double> sub_turns;
+    const std::vector<double> sub_yaw = search.run(out.flips, sub_turns);
+    std::vector<double> yaw;
+    std::vector<std::size_t> flip_nodes;
+    if (!sub_yaw.empty()) {
+      yaw.assign(N + 1, 0.0);
+      for (std::size_t l = 0; l < at.size(); ++l) {
+        yaw[at[l]] = sub_yaw[l];
+        turns[at[l]] = sub_turns[l];
+        if (l + 1 == at.size()) break;
+        const double from = sub_yaw[l], to = sub_yaw[l + 1] - sub_turns[l + 1];
+        for (std::size_t k = at[l] + 1; k < at[l + 1]; ++k)
+          yaw[k] = from + (to - from) * static_cast<double>(k - at[l]) / static_cast<double>(at[l + 1] - at[l]);
+      }
+      for (std::size_t l : search.flipNodes()) flip_nodes.push_back(at[l]);
+    }
+    if (search.timedOut()) {
+      out.failed_at = pos.size();
+      out.message = "heading search: time limit";
+      return out;
+    }
     if (yaw.empty()) {
-      out.failed_at = search.failedAt();
+      out.failed_at = at[std::min(search.failedAt(), at.size() - 1)];
       std::ostringstream os;
       os << "no collision-free heading profile reaches position " << out.failed_at << " ("
          << pos[out.failed_at].x() << ", " << pos[out.failed_at].y() << ")";
@@ -591,7 +634,7 @@ HeadingProfile chooseHeadings(const HeadingProblem& p, const maps::FootprintChec
       const std::size_t M = std::min<std::size_t>(N, 20);
       for (std::size_t k = N - M + 1; k <= N; ++k) yaw[k] += e * static_cast<double>(k - (N - M)) / static_cast<double>(M);
     }
-    candidates.push_back(smoothedWhereFree(yaw, turns, search.flipNodes(), pos, checker, step));
+    candidates.push_back(smoothedWhereFree(yaw, turns, flip_nodes, pos, checker, step));
     candidates.push_back(yaw);
   }
   for (const auto& yaw : candidates) {

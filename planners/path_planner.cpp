@@ -88,8 +88,9 @@ std::string poseProblem(const maps::FootprintChecker& body, const maps::Footprin
 
 // The planned positions with rounded corners (or, failing that, as planned) and new headings
 // (chooseHeadings); false with the reason when no free profile is found.
-bool applyHeadings(const PlanRequest& rq, const maps::FootprintChecker& planning, double step, PlanResult& result,
-                   std::string& why) {
+bool applyHeadings(const PlanRequest& rq, const maps::FootprintChecker& planning, double step, double time_limit,
+                   PlanResult& result, std::string& why) {
+  const Clock::time_point t0 = Clock::now();
   std::vector<Eigen::Vector2d> poly;
   for (const Pose2& p : result.waypoints) poly.emplace_back(p.x, p.y);
   HeadingProblem hp;
@@ -102,6 +103,7 @@ bool applyHeadings(const PlanRequest& rq, const maps::FootprintChecker& planning
   CornerSmoothingOptions corners;
   corners.spacing = rq.interpolation_spacing;
   const auto use = [&](HeadingProfile& profile, bool round) {
+    result.planner_path = std::move(result.path);
     result.path = std::move(profile.poses);
     result.heading = toString(rq.heading);
     result.corners_smoothed = round;
@@ -112,6 +114,8 @@ bool applyHeadings(const PlanRequest& rq, const maps::FootprintChecker& planning
     for (int attempt = 0; attempt < 3; ++attempt) {
       const RoundedPath rp = roundCorners(poly, planning, corners, caps);
       hp.positions = rp.points;
+      hp.time_limit = time_limit - secondsSince(t0);
+      if (!(hp.time_limit > 0.0)) break;
       HeadingProfile profile = chooseHeadings(hp, planning, step);
       bool any_arc = false;
       for (double r : rp.radius) any_arc = any_arc || r > 0.0;
@@ -140,6 +144,11 @@ bool applyHeadings(const PlanRequest& rq, const maps::FootprintChecker& planning
   }
   corners.max_radius = 0.5 * corners.min_radius;  // no arcs: the corners as planned
   hp.positions = smoothCorners(poly, planning, corners);
+  hp.time_limit = time_limit - secondsSince(t0);
+  if (!(hp.time_limit > 0.0)) {
+    why = "heading search: time limit";
+    return false;
+  }
   HeadingProfile profile = chooseHeadings(hp, planning, step);
   if (profile.ok) {
     use(profile, false);
@@ -285,7 +294,9 @@ PlanResult PathPlanner::plan(const PlanRequest& original, std::stop_token cancel
     if (new_headings && exact) {
       const Clock::time_point t_heading = Clock::now();
       std::string why;
-      if (!applyHeadings(request, *planning_checker_, motionStep(), result, why)) {
+      // The heading stage ends by 110 % of the budget (the planner left it heading_reserve).
+      const double limit = std::max(0.01, 1.1 * request.time_budget - secondsSince(t_start));
+      if (!applyHeadings(request, *planning_checker_, motionStep(), limit, result, why)) {
         if (request.heading != HeadingMode::Auto) {
           result.path.clear();
           result.heading_time = secondsSince(t_heading);

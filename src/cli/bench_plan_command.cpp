@@ -13,8 +13,13 @@
 #include "actuator_preset.hpp"
 #include "cli_parse.hpp"
 #include "commands.hpp"
+#include "fourws/maps/map_loader.hpp"
+#include "fourws/maps/path_lower_bound.hpp"
 #include "fourws/maps/scenarios.hpp"
 #include "fourws/planning/benchmark_suite.hpp"
+#include "fourws/plan_and_track/plan_and_track.hpp"
+#include "fourws/planning/path_planner.hpp"
+#include "fourws/tracking/reference_trajectory.hpp"
 #include "planning_cli.hpp"
 
 #ifndef FOURWS_SOURCE_DIR
@@ -34,7 +39,63 @@ struct BenchPlanArgs {
   std::string shared_maps = std::string(FOURWS_SOURCE_DIR) + "/../shared/maps";
   std::string logs = "planning-bench-logs";
   std::string robot;
+  std::string heading = planning::toString(planning::PlanRequest{}.heading);
+  bool motion_only = false;
 };
+
+// One default plan per scenario and seed, timed into the reference the trackers follow.
+struct MotionRow {
+  std::string scenario;
+  std::uint32_t seed = 0;
+  std::string status, heading;
+  double length = NAN, lower_bound = NAN, plan_time = NAN, arrive = NAN, ideal = NAN;
+  long stops = 0, flips = 0;
+};
+
+// The default planner with --heading on every chosen scenario: length over the lower bound,
+// the reference's re-steering stops (legs - 1), flips (stops where a wheel's drive branch
+// changes) and duration (time to arrive under the limits at the reference margin) over
+// lower bound / v_max.
+std::vector<MotionRow> runMotion(const std::vector<maps::Scenario>& chosen, const BenchPlanArgs& a,
+                                 const RobotConfig& robot) {
+  std::vector<MotionRow> rows;
+  const planning::HeadingMode mode = planning::parseHeadingMode(a.heading);
+  const tracking::TrackerConfig tc = robot.trackerConfig();
+  for (const maps::Scenario& sc : chosen) {
+    const planning::PathPlanner planner(maps::loadMap(sc.map_yaml), robot.footprint);
+    const maps::PathLowerBound lb = maps::pathLowerBound(planner.checker(), {sc.start.x, sc.start.y}, {sc.goal.x, sc.goal.y});
+    for (unsigned k = 0; k < a.runs; ++k) {
+      planning::PlanRequest rq;
+      rq.start = sc.start;
+      rq.goal = sc.goal;
+      rq.time_budget = a.time;
+      rq.seed = a.seed + k;
+      rq.heading = mode;
+      rq.geometry = robot.geometry;
+      rq.limits = robot.limits;
+      planning::PlanResult r = planner.plan(rq);
+      keepFasterHeadings(r, tc);  // as fourws plan and the demo do
+      MotionRow row;
+      row.scenario = sc.name;
+      row.seed = rq.seed;
+      row.status = planning::toString(r.status);
+      row.heading = r.heading;
+      row.plan_time = r.total_time;
+      row.lower_bound = lb.connected ? lb.length : NAN;
+      row.ideal = row.lower_bound / robot.limits.v_max;
+      if (r.solved()) {
+        row.length = r.length;
+        const auto ref = tracking::ReferenceTrajectory::fromPath(r.path, tc);
+        row.arrive = ref.duration();
+        row.stops = static_cast<long>(ref.legs().size()) - 1;
+        for (std::size_t l = 1; l < ref.legs().size(); ++l)
+          if (ref.legs()[l].branch != ref.legs()[l - 1].branch) ++row.flips;
+      }
+      rows.push_back(row);
+    }
+  }
+  return rows;
+}
 
 nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
@@ -61,17 +122,20 @@ int runBenchPlan(const BenchPlanArgs& a) {
   for (const auto& s : skipped) {
     std::cerr << "fourws bench plan: skipping " << s << ": shared map not found under " << a.shared_maps << "\n";
   }
+  const RobotConfig robot = robotFromOption(a.robot);
+  const std::vector<MotionRow> motion = runMotion(chosen, a, robot);
   planning::PlanningBenchmarkConfig cfg;
   if (!a.planners.empty()) {
     cfg.planners.clear();
     for (const auto& p : splitList(a.planners)) cfg.planners.push_back(planning::parsePlannerType(p));
   }
-  cfg.footprint = robotFromOption(a.robot).footprint;
+  cfg.footprint = robot.footprint;
   cfg.runs = a.runs;
   cfg.time_budget = a.time;
   cfg.seed = a.seed;
   cfg.log_dir = a.logs;
-  const planning::PlanningBenchmarkReport rep = planning::runPlanningBenchmark(chosen, cfg);
+  const planning::PlanningBenchmarkReport rep =
+      a.motion_only ? planning::PlanningBenchmarkReport{} : planning::runPlanningBenchmark(chosen, cfg);
 
   // Best planner per scenario: the smallest median simplified length over the budget runs.
   std::map<std::string, const planning::PlanningBenchmarkRow*> best;
@@ -91,9 +155,17 @@ int runBenchPlan(const BenchPlanArgs& a) {
     }
     nlohmann::json bests = nlohmann::json::object();
     for (const auto& [sc, r] : best) bests[sc] = {{"planner", r->planner}, {"ratio", num(r->ratio())}};
+    nlohmann::json mrows = nlohmann::json::array();
+    for (const MotionRow& m : motion) {
+      mrows.push_back({{"scenario", m.scenario}, {"seed", m.seed}, {"status", m.status}, {"heading", m.heading},
+                       {"length", num(m.length)}, {"lower_bound", num(m.lower_bound)},
+                       {"ratio", num(m.length / m.lower_bound)}, {"plan_time", num(m.plan_time)},
+                       {"resteer_stops", m.stops}, {"flips", m.flips}, {"time_to_arrive", num(m.arrive)},
+                       {"arrive_ratio", num(m.arrive / m.ideal)}});
+    }
     nlohmann::json logs = nlohmann::json::array();
     for (const auto& l : rep.log_files) logs.push_back(l.string());
-    std::cout << nlohmann::json({{"rows", rows}, {"best", bests}, {"logs", logs}, {"skipped", skipped},
+    std::cout << nlohmann::json({{"rows", rows}, {"best", bests}, {"motion", mrows}, {"logs", logs}, {"skipped", skipped},
                                  {"runs", a.runs}, {"time_budget", a.time}, {"seed", a.seed},
                                  {"seconds", rep.seconds}})
                      .dump(2)
@@ -131,6 +203,19 @@ int runBenchPlan(const BenchPlanArgs& a) {
               << std::setw(10) << fix(r.length_median, 2) << std::setw(9) << fix(r.lower_bound, 2) << std::setw(8)
               << fix(r.ratio(), 3) << (r.invalid_simplified ? "  (invalid simplified paths!)" : "") << "\n";
   }
+  std::cout << "default plan timed into the reference (--heading " << a.heading
+            << "; stops: re-steering stops, flips among them; arrive: the reference's duration, ratio to lower bound / v_max):\n"
+            << std::left << std::setw(18) << "scenario" << std::right << std::setw(6) << "seed" << std::setw(9) << "heading"
+            << std::setw(9) << "length" << std::setw(8) << "ratio" << std::setw(7) << "stops" << std::setw(7) << "flips"
+            << std::setw(9) << "arrive" << std::setw(8) << "ratio" << std::setw(9) << "plan" << "\n";
+  for (const MotionRow& m : motion) {
+    std::cout << std::left << std::setw(18) << m.scenario << std::right << std::setw(6) << m.seed << std::setw(9)
+              << (m.heading.empty() ? m.status : m.heading) << std::setw(9) << fix(m.length, 2) << std::setw(8)
+              << fix(m.length / m.lower_bound, 3) << std::setw(7) << m.stops << std::setw(7) << m.flips << std::setw(9)
+              << fix(m.arrive, 1) << std::setw(8) << fix(m.arrive / m.ideal, 3) << std::setw(9) << ms(m.plan_time)
+              << "\n";
+  }
+  if (a.motion_only) return kExitOk;
   std::cout << "best planner per scenario (length / lower bound):\n";
   for (const auto& [sc, r] : best) std::cout << "  " << sc << ": " << r->planner << " " << fix(r->ratio(), 3) << "\n";
   std::cout << "OMPL logs (ompl_benchmark_statistics input):";
@@ -154,6 +239,9 @@ void addBenchPlanCommand(CLI::App& bench, int& exit_code) {
   sub->add_option("--scenario-file", a->scenario_file, "scenarios YAML")->capture_default_str();
   sub->add_option("--shared-maps", a->shared_maps, "folder that 'shared:' maps are relative to")->capture_default_str();
   sub->add_option("--logs", a->logs, "folder for OMPL's benchmark log files")->capture_default_str();
+  sub->add_option("--heading", a->heading, "heading mode of the default plans timed into references: auto, tangent, fixed or free")
+      ->capture_default_str();
+  sub->add_flag("--motion-only", a->motion_only, "only the default plans timed into references (no OMPL benchmark)");
   sub->callback([a, &exit_code] { exit_code = runBenchPlan(*a); });
 }
 

@@ -16,6 +16,7 @@
 #include "cli_parse.hpp"
 #include "commands.hpp"
 #include "fourws/maps/map_loader.hpp"
+#include "fourws/plan_and_track/plan_and_track.hpp"
 #include "fourws/planning/path_planner.hpp"
 #include "fourws/planning/turning_radius.hpp"
 #include "planning_cli.hpp"
@@ -103,7 +104,8 @@ int runPlan(const PlanArgs& a) {
   opts.unknown_is_free = a.unknown_free;
   const maps::OccupancyGrid grid = maps::loadMap(a.map);  // MapError is an invalid_argument: exit 2
   const planning::PathPlanner planner(grid, footprint, opts);
-  const planning::PlanResult r = planner.plan(rq);
+  planning::PlanResult r = planner.plan(rq);
+  keepFasterHeadings(r, robot.trackerConfig(), &planner.checker());  // auto: the sooner arrival
 
   const bool have_path = !r.path.empty();
   if (have_path) {

@@ -1,5 +1,8 @@
 #include "fourws/plan_and_track/plan_and_track.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <utility>
 
@@ -16,6 +19,32 @@ const char* toString(PlanAndTrackStatus status) {
     case PlanAndTrackStatus::Cancelled: return "cancelled";
   }
   return "unknown";
+}
+
+void keepFasterHeadings(planning::PlanResult& plan, const tracking::TrackerConfig& config,
+                        const maps::FootprintChecker* body) {
+  if (plan.planner_path.empty() || plan.path.empty()) return;
+  const auto duration = [&](const std::vector<Pose2>& p) {
+    try {
+      return tracking::ReferenceTrajectory::fromPath(p, config).duration();
+    } catch (const std::invalid_argument&) {
+      return std::numeric_limits<double>::infinity();
+    }
+  };
+  if (duration(plan.planner_path) < duration(plan.path)) {
+    std::swap(plan.path, plan.planner_path);
+    plan.heading = planning::toString(planning::HeadingMode::Free);
+    plan.corners_smoothed = false;
+    double length = 0.0;
+    for (std::size_t k = 1; k < plan.path.size(); ++k)
+      length += std::hypot(plan.path[k].x - plan.path[k - 1].x, plan.path[k].y - plan.path[k - 1].y);
+    plan.length = length;
+    if (body && std::isfinite(plan.min_clearance)) {
+      double c = std::numeric_limits<double>::infinity();
+      for (const Pose2& p : plan.path) c = std::min(c, body->clearance(p));
+      plan.min_clearance = c;
+    }
+  }
 }
 
 PlanAndTrack::PlanAndTrack(RobotConfig robot, maps::OccupancyGrid map,
@@ -36,7 +65,9 @@ planning::PlanResult PlanAndTrack::plan(const planning::PlanRequest& request,
   planning::PlanRequest rq = request;  // headings are chosen for this robot's wheels
   rq.geometry = robot_.geometry;
   rq.limits = robot_.limits;
-  return planner_->plan(rq, std::move(cancel));
+  planning::PlanResult r = planner_->plan(rq, std::move(cancel));
+  keepFasterHeadings(r, robot_.trackerConfig(), &planner_->checker());
+  return r;
 }
 
 ReferenceResult PlanAndTrack::reference(const std::vector<Pose2>& path) const {

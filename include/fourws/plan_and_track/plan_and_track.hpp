@@ -82,6 +82,13 @@ struct ReferenceResult {
   bool ok() const { return reference.has_value(); }
 };
 
+/// Of plan.path and plan.planner_path (the planner's own headings, when the plan chose new
+/// ones) the one whose timed reference for `config` arrives sooner becomes plan.path
+/// (plan.heading "free" when that is the planner's); the length follows, and the clearance
+/// when `body` (the body checker) is given. Unchanged without a planner_path.
+void keepFasterHeadings(planning::PlanResult& plan, const tracking::TrackerConfig& config,
+                        const maps::FootprintChecker* body = nullptr);
+
 class PlanAndTrack {
  public:
   /// @throws std::invalid_argument from robot.validate().
@@ -95,7 +102,8 @@ class PlanAndTrack {
   const maps::OccupancyGrid& map() const { return *map_; }
   const planning::PathPlanner& planner() const { return *planner_; }
 
-  /// Plans request.start -> request.goal for the robot's footprint. Requesting a stop through
+  /// Plans request.start -> request.goal for the robot's footprint, the headings for its
+  /// wheels (PlanRequest::heading; with auto, keepFasterHeadings()). Requesting a stop through
   /// `cancel` ends planning promptly with PlanStatus::Cancelled.
   /// @throws std::invalid_argument only for a malformed request (PathPlanner::plan).
   planning::PlanResult plan(const planning::PlanRequest& request,

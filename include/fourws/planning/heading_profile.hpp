@@ -3,6 +3,7 @@
 /// Headings for planned body-origin positions: a 4WS robot chooses where it goes and where it
 /// faces separately.
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,8 @@ struct HeadingProblem {
   /// reference's rule, tracking::TrackerConfig::flip_hysteresis), rad >= 0.
   double flip_hysteresis = degToRad(3.0);
   double spacing = 0.05;  ///< m, > 0: position spacing of the output; rotation <= spacing / r_c
+  /// s, > 0: past it the search gives up (ok false, "time limit"); +inf: no limit.
+  double time_limit = std::numeric_limits<double>::infinity();
 };
 
 struct HeadingProfile {
@@ -54,13 +57,14 @@ struct HeadingProfile {
 
 /// Headings along the positions. Auto: a shortest path over (position index, heading on a grid
 /// of 2.5 deg or finer anchored at start_yaw, each wheel's drive branch), the heading changing by
-/// at most two grid steps per position step (1.75 rad/m at 5 cm); cost = the time at v_max of the largest wheel
+/// at most three grid steps per position step (2.6 rad/m at 5 cm); cost = the time at v_max of the largest wheel
 /// travel (rotation makes the outer wheels travel farther), plus per branch change (a flip: the
 /// whole robot stops, its wheels turn by pi) the time to stop, re-steer and speed up again,
 /// plus turning in place (stop, re-steer twice, rotate at v_max of the wheels): at the start,
 /// at the end where the heading grid misses the goal (a goal within half a grid step is met by
 /// a ramp over the last steps), and at corners (positions where the direction turns by more
-/// than 10 deg). Positions farther than r_c + 1.5 cells + spacing from every blocked cell skip
+/// than 10 deg). Paths of more than about 1000 positions are searched on every 2nd (3rd, ...)
+/// position, the headings between interpolated. Positions farther than r_c + 1.5 cells + spacing from every blocked cell skip
 /// the collision checks (any heading is free there). The chosen headings are then smoothed (moving average) where that stays free.
 /// Every state and every motion between consecutive poses is checked with `checker` at
 /// motionPieces(step) (posesFree); a profile that is not free is never returned (ok false).

@@ -44,6 +44,9 @@ struct PlanResult {
   /// The heading mode of `path` ("free" when auto found no free profile, see message).
   std::string heading;
   bool corners_smoothed = false;  ///< the path's corners were rounded into arcs
+  /// With new headings: the path as heading Free gives it (the planner's own headings), for a
+  /// caller that times both (PlanAndTrack keeps whichever arrives sooner); else empty.
+  std::vector<Pose2> planner_path;
   double heading_time = 0.0;   ///< seconds in corner smoothing and the heading profile
 
   bool solved() const { return status == PlanStatus::Exact; }
