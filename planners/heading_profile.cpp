@@ -133,6 +133,7 @@ class Search {
     std::vector<std::int32_t> back((N + 1) * S, -1);
     std::vector<double> start_turn(static_cast<std::size_t>(H_), 0.0);  // signed rotation at the start
     reachBackwards();
+    if (timed_out_) return {};
     // Layer 0: the start heading, and every heading reachable by a free turn in place.
     cur[idx(0, kUnset)] = 0.0;
     for (int dir : {1, -1}) {
@@ -390,6 +391,10 @@ class Search {
       reach_[cell(N, j)] = std::isfinite(g);
     }
     for (std::size_t k = N; k-- > 0;) {
+      if (k % 64 == 0 && late()) {
+        timed_out_ = true;
+        return;
+      }
       for (int j = 0; j < H_; ++j) {
         bool r = false;
         for (int dj = -kMaxStep; dj <= kMaxStep && !r; ++dj)

@@ -111,7 +111,7 @@ bool applyHeadings(const PlanRequest& rq, const maps::FootprintChecker& planning
   if (rq.smooth_corners) {
     // Where the headings cannot follow the arcs, halve them and try again; at most 3 tries.
     std::vector<double> caps;
-    for (int attempt = 0; attempt < 3; ++attempt) {
+    for (int attempt = 0; attempt < 3 && secondsSince(t0) < time_limit; ++attempt) {
       const RoundedPath rp = roundCorners(poly, planning, corners, caps);
       hp.positions = rp.points;
       hp.time_limit = time_limit - secondsSince(t0);
@@ -294,8 +294,8 @@ PlanResult PathPlanner::plan(const PlanRequest& original, std::stop_token cancel
     if (new_headings && exact) {
       const Clock::time_point t_heading = Clock::now();
       std::string why;
-      // The heading stage ends by 110 % of the budget (the planner left it heading_reserve).
-      const double limit = std::max(0.01, 1.1 * request.time_budget - secondsSince(t_start));
+      // The heading stage ends by the budget (the planner left it heading_reserve).
+      const double limit = std::max(0.01, request.time_budget - secondsSince(t_start));
       if (!applyHeadings(request, *planning_checker_, motionStep(), limit, result, why)) {
         if (request.heading != HeadingMode::Auto) {
           result.path.clear();

@@ -67,7 +67,8 @@ struct PlanRequest {
 /// positions of the validated path have their corners rounded (smoothCorners) and get new
 /// headings (chooseHeadings), every pose and motion re-checked with planningChecker() at
 /// motionStep() (posesFree). The planner and shortcutting stop early enough to leave
-/// min(10 % of the budget, 0.15 s) for that stage.
+/// min(10 % of the budget, 0.15 s) for that stage, which gives up (auto: keeps the planner's
+/// headings) at the end of the budget.
 ///
 /// OMPL's seed and log are process-wide: plan() holds one process-wide mutex while it seeds
 /// (ompl::RNG::setSeed(seed) before creating the planner; OMPL 1.5.2 logs a complaint when
