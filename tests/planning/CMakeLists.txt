@@ -5,6 +5,7 @@ add_executable(fourws_planning_tests
   test_path_planner.cpp
   test_planner_outcomes.cpp
   test_planner_cancel.cpp
+  test_heading_profile.cpp
 )
 target_compile_definitions(fourws_planning_tests PRIVATE
   FOURWS_SHARED_MAPS_DIR="${PROJECT_SOURCE_DIR}/../shared/maps"
@@ -14,6 +15,11 @@ target_link_libraries(fourws_planning_tests PRIVATE fourws::planning GTest::gtes
 # Under the asan-ubsan preset: full malloc stacks through OMPL (built without frame pointers)
 # so that tests/sanitizers/lsan.supp can name the known leak in OMPL's LazyPRM. Ignored
 # without AddressSanitizer.
+# The timed reference (fourws::tracking) through rounded corners.
+add_executable(fourws_smoothed_reference_tests test_smoothed_reference.cpp)
+target_link_libraries(fourws_smoothed_reference_tests PRIVATE fourws::planning fourws::tracking GTest::gtest_main fourws_warnings)
+gtest_discover_tests(fourws_smoothed_reference_tests DISCOVERY_TIMEOUT 60)
+
 gtest_discover_tests(fourws_planning_tests DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::fast_unwind_on_malloc=0")
 
