@@ -17,6 +17,7 @@
 #include "fourws/maneuver.hpp"
 #include "fourws/io/path_csv.hpp"
 #include "fourws/maps/map_loader.hpp"
+#include "fourws/maps/path_lower_bound.hpp"
 #include "fourws/maps/scenarios.hpp"
 #include "fourws/plan_and_track/plan_and_track.hpp"
 #include "fourws/saturation.hpp"
@@ -92,6 +93,12 @@ int runDemo(const DemoArgs& a) {
   if (!sc) throw std::invalid_argument("--scenario: no scenario '" + a.scenario + "' in " + a.scenarios);
 
   const PlanAndTrack pt(robot, maps::loadMap(sc->map_yaml));
+  // The inscribed-disk lower bound of the path's length (maps/path_lower_bound.hpp): time to
+  // arrive is compared with it over v_max.
+  const maps::PathLowerBound lb = maps::pathLowerBound(pt.planner().checker(),
+                                                       {sc->start.x, sc->start.y},
+                                                       {sc->goal.x, sc->goal.y});
+  const double ideal_time = lb.connected ? lb.length / robot.limits.v_max : 0.0;
   PlanAndTrackRequest rq;
   rq.plan.start = sc->start;
   rq.plan.goal = sc->goal;
@@ -135,14 +142,22 @@ int runDemo(const DemoArgs& a) {
                      {"total_time", r.plan.total_time},
                      {"length", r.plan.length},
                      {"min_clearance", r.plan.min_clearance},
+                     {"heading", r.plan.heading},
+                     {"corners_smoothed", r.plan.corners_smoothed},
+                     {"heading_time", r.plan.heading_time},
+                     {"lower_bound", lb.connected ? lb.length : 0.0},
                      {"states", r.plan.path.size()},
                      {"footprint",
                       {{"length", robot.footprint.length()},
                        {"width", robot.footprint.width()},
                        {"margin", robot.footprint.margin()}}}};
+  const long stops = r.reference ? static_cast<long>(r.reference->legs().size()) - 1 : 0;
   if (r.reference) {
     summary["path_length"] = r.reference->length();
     summary["metrics"] = metricsJson(r.run.metrics);
+    summary["reference_resteer_stops"] = stops;
+    summary["arrival_over_lower_bound_time"] =
+        ideal_time > 0.0 ? r.run.metrics.completion_time / ideal_time : 0.0;
   }
   writeRunFolder(dir, r.run, summary);
 
@@ -186,11 +201,13 @@ int runDemo(const DemoArgs& a) {
      << "**Outcome: " << toString(r.status) << "**" << (r.message.empty() ? "" : " — " + r.message)
      << "\n\n## Plan (" << r.plan.planner << ", seed " << a.seed << ", budget " << a.time
      << " s)\n\n"
-     << "| status | first solution | total | length | min clearance | poses |\n|---|---|---|---|---|---|\n"
+     << "| status | first solution | total | length (lower bound) | min clearance | poses | headings | corners |\n|---|---|---|---|---|---|---|---|\n"
      << "| " << planning::toString(r.plan.status) << " | "
      << fixed(r.plan.first_solution_time * 1e3, 1) << " ms | " << fixed(r.plan.total_time * 1e3, 1)
-     << " ms | " << fixed(r.plan.length, 2) << " m | " << fixed(r.plan.min_clearance * 100, 1)
-     << " cm | " << r.plan.path.size() << " |\n\n";
+     << " ms | " << fixed(r.plan.length, 2) << " m (" << fixed(lb.length, 2) << " m) | "
+     << fixed(r.plan.min_clearance * 100, 1) << " cm | " << r.plan.path.size() << " | "
+     << (r.plan.heading.empty() ? "-" : r.plan.heading) << " | "
+     << (r.plan.corners_smoothed ? "rounded" : "sharp") << " |\n\n";
   if (plots) md << "![map, path and footprints](plan.png)\n\n";
   if (r.reference) {
     md << "## Tracking (" << a.tracker << " tracker on the " << a.plant.plant << " plant, "
@@ -216,7 +233,12 @@ int runDemo(const DemoArgs& a) {
        << "| solver steps changed by the final clamp | " << fixed(m.clamped_share * 100.0, 2)
        << " % of " << m.solver_steps << " (max change " << fixed(radToDeg(m.clamp_max_delta_change), 2)
        << " deg, " << fixed(m.clamp_max_speed_change * 1e3, 1) << " mm/s) |\n"
-       << "| flips / re-steering stops | " << m.flips << " / " << m.resteers << " |\n"
+       << "| time to arrive / (lower bound / v_max) | " << fixed(m.completion_time, 2) << " s / "
+       << fixed(ideal_time, 2) << " s (x" << fixed(ideal_time > 0 ? m.completion_time / ideal_time : 0.0, 3)
+       << ") |\n"
+       << "| re-steering stops in the reference / taken by the tracker | " << stops << " / "
+       << m.resteers << " |\n"
+       << "| wheel flips (commanded speed sign changes) | " << m.flips << " |\n"
        << "| steering travel | " << fixed(m.steering_travel, 2) << " rad |\n"
        << "| mean slip residual | " << fixed(m.mean_slip * 1e3, 2) << " mm/s |\n"
        << "| tyre friction utilization max / p99 | " << fixed(m.friction_utilization_max, 3)
