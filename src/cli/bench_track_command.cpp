@@ -21,6 +21,7 @@
 #include "fourws/maps/footprint.hpp"
 #include "fourws/maps/map_loader.hpp"
 #include "fourws/maps/scenarios.hpp"
+#include "fourws/plan_and_track/plan_and_track.hpp"
 #include "fourws/planning/path_planner.hpp"
 #include "fourws/eval/closed_loop.hpp"
 #include "fourws/eval/suite_paths.hpp"
@@ -60,9 +61,10 @@ std::vector<std::string> splitList(const std::string& s) {
 }
 
 // The planned part of the suite: each named scenario planned with RRTConnect (seed `seed`,
-// simplified, 0.05 m spacing, the paper robot's footprint), deterministic for the seed. A
+// simplified, 0.05 m spacing, the paper robot's footprint, headings as `fourws plan` chooses
+// them: auto, and of those and the planner's own the sooner arrival), deterministic for the seed. A
 // scenario whose shared map is absent, or that does not plan, is skipped with a note on stderr.
-std::vector<eval::SuitePath> plannedSuite(const BenchArgs& a) {
+std::vector<eval::SuitePath> plannedSuite(const BenchArgs& a, const RobotConfig& robot) {
   std::vector<eval::SuitePath> out;
   const auto wanted = splitList(a.planned);
   if (wanted.empty()) return out;
@@ -86,7 +88,10 @@ std::vector<eval::SuitePath> plannedSuite(const BenchArgs& a) {
     rq.time_budget = 5.0;
     rq.simplify = true;
     rq.compute_clearance = false;
-    const planning::PlanResult res = planner.plan(rq);
+    rq.geometry = robot.geometry;
+    rq.limits = robot.limits;
+    planning::PlanResult res = planner.plan(rq);
+    keepFasterHeadings(res, robot.trackerConfig());  // the path fourws plan would write
     if (!res.solved()) {
       std::cerr << "fourws bench track: skipping " << name << ": "
                 << planning::toString(res.status) << " " << res.message << "\n";
@@ -256,7 +261,7 @@ int runBench(const BenchArgs& a) {
   if (a.jobs < 1) throw std::invalid_argument("--jobs: must be >= 1");
   if (a.random < 0) throw std::invalid_argument("--random: must be >= 0");
   std::vector<eval::SuitePath> suite = eval::analyticSuite(a.seed, a.random);
-  for (auto& p : plannedSuite(a)) suite.push_back(std::move(p));
+  for (auto& p : plannedSuite(a, robot)) suite.push_back(std::move(p));
   if (!a.paths.empty()) {
     const auto want = splitList(a.paths);
     std::vector<eval::SuitePath> kept;
