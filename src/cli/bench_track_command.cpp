@@ -32,6 +32,9 @@ namespace {
 
 struct BenchArgs {
   std::string trackers = "ipopt,nlopt,direct,swerve", paths, actuators = "default", robot;
+  /// Receding-horizon steps of the optimizing trackers, comma-separated (0 = the short
+  /// program); empty: the robot file's. More than one: each run labelled <tracker>-h<N>.
+  std::string horizon_steps;
   std::uint64_t seed = 1;
   int random = 3, jobs = 1;
   bool json = false;
@@ -44,6 +47,8 @@ struct BenchArgs {
 struct Case {
   std::size_t path;
   tracking::TrackerKind tracker;
+  int horizon = -1;  ///< solver.horizon_steps, or -1: the robot file's
+  std::string label;
 };
 
 std::vector<std::string> splitList(const std::string& s) {
@@ -93,9 +98,11 @@ std::vector<eval::SuitePath> plannedSuite(const BenchArgs& a) {
   return out;
 }
 
-nlohmann::json runCase(const eval::SuitePath& p, tracking::TrackerKind kind,
-                       const tracking::TrackerConfig& config, const sim::ActuatorModel& act,
+nlohmann::json runCase(const eval::SuitePath& p, const Case& c,
+                       tracking::TrackerConfig config, const sim::ActuatorModel& act,
                        std::uint64_t seed) {
+  const tracking::TrackerKind kind = c.tracker;
+  if (c.horizon >= 0) config.solver.horizon_steps = c.horizon;
   const auto ref = tracking::ReferenceTrajectory::fromPath(p.poses, config);
   auto tracker = tracking::makeTracker(kind, config, ref);
   eval::RunOptions opt;
@@ -104,7 +111,9 @@ nlohmann::json runCase(const eval::SuitePath& p, tracking::TrackerKind kind,
   const auto run = eval::runTracking(*tracker, ref, config, opt);
   nlohmann::json j = metricsJson(run.metrics);
   j["path"] = p.name;
-  j["tracker"] = tracking::toString(kind);
+  j["tracker"] = c.label;
+  j["horizon_steps"] = tracking::horizonSteps(config);
+  j["horizon_s"] = tracking::horizonSeconds(config);
   return j;
 }
 
@@ -244,9 +253,22 @@ int runBench(const BenchArgs& a) {
   std::vector<tracking::TrackerKind> kinds;
   for (const auto& t : splitList(a.trackers)) kinds.push_back(tracking::parseTrackerKind(t));
   if (kinds.empty()) throw std::invalid_argument("--trackers: empty list");
+  std::vector<int> horizons;
+  for (const auto& h : splitList(a.horizon_steps)) horizons.push_back(std::stoi(h));
   std::vector<Case> cases;
   for (std::size_t p = 0; p < suite.size(); ++p)
-    for (auto k : kinds) cases.push_back({p, k});
+    for (auto k : kinds) {
+      const std::string name = tracking::toString(k);
+      const bool optimizing = k == tracking::TrackerKind::Ipopt ||
+                              k == tracking::TrackerKind::Nlopt ||
+                              k == tracking::TrackerKind::IpoptRBeta;
+      if (!optimizing || horizons.empty()) {
+        cases.push_back({p, k, -1, name});
+        continue;
+      }
+      for (int h : horizons)
+        cases.push_back({p, k, h, horizons.size() > 1 ? name + "-h" + std::to_string(h) : name});
+    }
 
   std::vector<nlohmann::json> rows(cases.size());
   std::size_t done = 0;
@@ -255,13 +277,13 @@ int runBench(const BenchArgs& a) {
     ++done;
     std::ostringstream detail;
     detail << "[" << done << "/" << cases.size() << "] " << suite[cases[i].path].name << " "
-           << tracking::toString(cases[i].tracker);
+           << cases[i].label;
     bar.update(static_cast<double>(done) / static_cast<double>(cases.size()), detail.str());
   };
   const int jobs = std::min<int>(a.jobs, static_cast<int>(cases.size()));
   if (jobs <= 1) {
     for (std::size_t i = 0; i < cases.size(); ++i) {
-      rows[i] = runCase(suite[cases[i].path], cases[i].tracker, config, act, a.seed);
+      rows[i] = runCase(suite[cases[i].path], cases[i], config, act, a.seed);
       progress(i);
     }
   } else {
@@ -283,7 +305,7 @@ int runBench(const BenchArgs& a) {
           std::string line;
           try {
             line = std::to_string(i) + " " +
-                   runCase(suite[cases[i].path], cases[i].tracker, config, act, a.seed).dump() +
+                   runCase(suite[cases[i].path], cases[i], config, act, a.seed).dump() +
                    "\n";
           } catch (const std::exception&) {
             status = 1;
@@ -350,6 +372,8 @@ int runBench(const BenchArgs& a) {
     j["config"]["actuators"] = a.actuators;
     j["config"]["seed"] = a.seed;
     j["config"]["horizon"] = config.solver.horizon;
+    j["config"]["horizon_steps"] = tracking::horizonSteps(config);
+    j["config"]["horizon_s"] = tracking::horizonSeconds(config);
     j["cases"] = got;
     j["goals"] = goals;
     std::cout << j.dump(2) << "\n";
@@ -388,6 +412,9 @@ void addBenchTrackCommand(CLI::App& bench, int& exit_code) {
   sub->add_option("--trackers", a->trackers, "comma-separated: ipopt,nlopt,direct,swerve,ipopt-rbeta")
       ->capture_default_str();
   sub->add_option("--paths", a->paths, "comma-separated suite path names (default: all)");
+  sub->add_option("--horizon-steps", a->horizon_steps,
+                  "comma-separated receding-horizon steps of ipopt/nlopt, 0 = the short program "
+                  "(default: the robot file's); several: runs labelled <tracker>-h<N>");
   sub->add_option("--robot", a->robot, kRobotHelp);
   sub->add_option("--actuators", a->actuators, "ideal or default")
       ->check(CLI::IsMember({"ideal", "default"}))

@@ -165,6 +165,8 @@ int runTrack(const TrackArgs& a) {
   summary["robot_file"] = a.robot.empty() ? std::string("(paper robot, built in)") : a.robot;
   summary["seed"] = a.seed;
   summary["path_length"] = ref->length();
+  summary["horizon_steps"] = tracking::horizonSteps(config);
+  summary["horizon_s"] = tracking::horizonSeconds(config);
   summary["metrics"] = metricsJson(run.metrics);
   try {
     writeRunFolder(dir, run, summary);

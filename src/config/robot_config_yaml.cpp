@@ -196,12 +196,16 @@ void readTracker(YamlSource& src, Reader& top, RobotConfig& c) {
     t.weights.twist = rw.number("twist", "(s/m)^2", t.weights.twist);
     t.weights.icr = rw.number("icr", "", t.weights.icr);
     t.weights.icr_change = rw.number("icr_change", "", t.weights.icr_change);
+    t.weights.steering = rw.number("steering", "(s/rad)^2", t.weights.steering);
+    t.weights.terminal = rw.number("terminal", "", t.weights.terminal);
     w->finish();
   }
   if (auto s = r.map("solver", false)) {
     Reader rs(src, *s);
     t.solver.horizon = rs.integer("horizon", t.solver.horizon);
     t.solver.horizon_step = rs.number("horizon_step", "s", t.solver.horizon_step);
+    t.solver.horizon_steps = rs.integer("horizon_steps", t.solver.horizon_steps);
+    t.solver.horizon_dt = rs.number("horizon_dt", "s", t.solver.horizon_dt);
     t.solver.max_iterations = rs.integer("max_iterations", t.solver.max_iterations);
     t.solver.max_cpu_time = rs.number("max_cpu_time", "s", t.solver.max_cpu_time);
     s->finish();

@@ -7,9 +7,11 @@ add_library(fourws_tracking
   path_progress.cpp
   command_limits.cpp
   step_problem.cpp
+  horizon_problem.cpp
   ipopt_step_solver.cpp
   nlopt_step_solver.cpp
   optimizing_tracker.cpp
+  horizon_tracking.cpp
   direct_tracker.cpp
   swerve_tracker.cpp
   tracker.cpp

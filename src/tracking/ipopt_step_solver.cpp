@@ -21,10 +21,10 @@ std::mutex& ipoptMutex() {
 using Ipopt::Index;
 using Ipopt::Number;
 
-// The TNLP view of one StepProblem, with the iterate of the last solve kept for warm starts.
+// The TNLP view of one Program, with the iterate of the last solve kept for warm starts.
 class StepTnlp : public Ipopt::TNLP {
  public:
-  const StepProblem* problem = nullptr;
+  const Program* problem = nullptr;
   std::vector<double> x, z_l, z_u, lambda;  // start (in) and solution (out)
   bool warm = false;
   bool finalized = false;
@@ -88,6 +88,13 @@ class StepTnlp : public Ipopt::TNLP {
   }
 };
 
+// v[j] = v[j + by] (the last `by` entries kept).
+void shiftFront(std::vector<double>& v, int by) {
+  const auto b = static_cast<std::size_t>(by);
+  if (b == 0 || b >= v.size()) return;
+  std::copy(v.begin() + static_cast<std::ptrdiff_t>(b), v.end(), v.begin());
+}
+
 class IpoptStepSolver final : public StepSolver {
  public:
   explicit IpoptStepSolver(const SolverSettings& s) {
@@ -113,7 +120,7 @@ class IpoptStepSolver final : public StepSolver {
     opt->SetIntegerValue("acceptable_iter", 1);
     opt->SetNumericValue("acceptable_constr_viol_tol", 1e-8);
     opt->SetNumericValue("acceptable_compl_inf_tol", 1e-6);
-    // The KKT matrix has under 100 rows: AMD ordering and no scaling instead of MUMPS's automatic
+    // The short program's KKT matrix has under 100 rows: AMD ordering and no scaling instead of MUMPS's automatic
     // choices (which analyse the matrix at every factorisation).
     opt->SetIntegerValue("mumps_scaling", 0);
     opt->SetIntegerValue("mumps_pivot_order", 0);
@@ -130,7 +137,7 @@ class IpoptStepSolver final : public StepSolver {
     app_ = nullptr;
   }
 
-  StepSolveOutcome solve(const StepProblem& problem, double* x) override {
+  StepSolveOutcome solve(const Program& problem, double* x) override {
     StepSolveOutcome out;
     if (!ok_) return out;
     const int n = problem.variables(), m = problem.constraints();
@@ -167,6 +174,13 @@ class IpoptStepSolver final : public StepSolver {
   }
 
   void forgetWarmStart() override { tnlp_->warm = false; }
+
+  void shiftWarmStart(int vars, int rows) override {
+    StepTnlp& t = *tnlp_;
+    shiftFront(t.z_l, vars);
+    shiftFront(t.z_u, vars);
+    shiftFront(t.lambda, rows);
+  }
 
  private:
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;

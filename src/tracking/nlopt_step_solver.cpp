@@ -22,10 +22,11 @@ class NloptStepSolver final : public StepSolver {
  public:
   explicit NloptStepSolver(const SolverSettings& s) : settings_(s) {}
 
-  StepSolveOutcome solve(const StepProblem& problem, double* x) override {
+  StepSolveOutcome solve(const Program& problem, double* x) override {
     StepSolveOutcome out;
     problem_ = &problem;
     const int n = problem.variables(), m = problem.constraints();
+    reserve(n, m, problem.jacobianNonzeros());
     problem.constraintBounds(lo_.data(), hi_.data());
     problem.jacobianStructure(jrow_.data(), jcol_.data());
     nnz_ = problem.jacobianNonzeros();
@@ -46,7 +47,7 @@ class NloptStepSolver final : public StepSolver {
       if (lo_[cc] > -1e19) ineq_.push_back({c, -1.0});
     }
     evaluations_ = 0;
-    cache_x_.fill(std::numeric_limits<double>::quiet_NaN());  // never equal: first call evaluates
+    std::fill(cache_x_.begin(), cache_x_.end(), std::numeric_limits<double>::quiet_NaN());  // never equal: first call evaluates
     have_jac_ = false;
     try {
       // One nlopt::opt per row layout (the same at every step), reused.
@@ -86,8 +87,25 @@ class NloptStepSolver final : public StepSolver {
   }
 
   void forgetWarmStart() override {}
+  void shiftWarmStart(int, int) override {}  // SLSQP keeps no multipliers between solves
 
  private:
+  // Grows the buffers (never shrinks them: no allocation once the largest program was seen).
+  void reserve(int n, int m, int nnz) {
+    auto grow = [](auto& v, std::size_t size) {
+      if (v.size() < size) v.resize(size);
+    };
+    const auto nn = static_cast<std::size_t>(n), mm = static_cast<std::size_t>(m);
+    grow(lo_, mm);
+    grow(hi_, mm);
+    grow(g_, mm);
+    grow(jstart_, mm + 1);
+    grow(jrow_, static_cast<std::size_t>(nnz));
+    grow(jcol_, static_cast<std::size_t>(nnz));
+    grow(jac_, static_cast<std::size_t>(nnz));
+    grow(cache_x_, nn);
+  }
+
   struct Row {
     int constraint;
     double sign;
@@ -147,18 +165,18 @@ class NloptStepSolver final : public StepSolver {
   }
 
   SolverSettings settings_;
-  const StepProblem* problem_ = nullptr;
-  std::array<double, kMaxConstraints> lo_{}, hi_{}, g_{};
-  std::array<int, kMaxConstraints * 8> jrow_{}, jcol_{};
-  std::array<double, kMaxConstraints * 8> jac_{};
-  std::array<int, kMaxConstraints + 1> jstart_{};
+  const Program* problem_ = nullptr;
+  std::vector<double> lo_, hi_, g_;
+  std::vector<int> jrow_, jcol_;
+  std::vector<double> jac_;
+  std::vector<int> jstart_;
   int nnz_ = 0;
   std::vector<Row> eq_, ineq_;
   std::vector<double> xv_;  // the variables handed to nlopt
   int evaluations_ = 0;
   std::unique_ptr<nlopt::opt> opt_;
   std::size_t rows_eq_ = 0, rows_ineq_ = 0;
-  std::array<double, kMaxVars> cache_x_{};
+  std::vector<double> cache_x_;
   bool have_jac_ = false;
 };
 

@@ -7,6 +7,7 @@
 #include "fourws/angles.hpp"
 #include "fourws/tracking/command_limits.hpp"
 #include "chart.hpp"
+#include "horizon_state.hpp"
 #include "step_problem.hpp"
 #include "step_solver.hpp"
 #include "tracker_common.hpp"
@@ -126,6 +127,7 @@ OptimizingTracker::OptimizingTracker(SolverKind solver, const TrackerConfig& con
   solver_ = solver == SolverKind::Ipopt ? detail::makeIpoptStepSolver(config_.solver)
                                         : detail::makeNloptStepSolver(config_.solver);
   plan_ = std::make_unique<detail::StepPlan>();
+  horizon_ = std::make_unique<detail::HorizonState>(config_.solver.horizon_steps);
 }
 
 OptimizingTracker::~OptimizingTracker() = default;
@@ -144,6 +146,7 @@ void OptimizingTracker::restart() {
   prev_rate_ = {};
   prev_chart_ = {1.0, 0.0, 0.0};
   *plan_ = detail::StepPlan{};
+  horizon_->plan_valid = false;
   solver_->forgetWarmStart();
 }
 
@@ -240,6 +243,7 @@ TrackerStatus OptimizingTracker::resteer(const TrackerInput& in, double tau, Tra
       mode_ = TrackerMode::Tracking;
       prev_chart_ = ref_.sample(leg.t_begin).chart;
       plan_->valid = false;
+      horizon_->plan_valid = false;
       solver_->forgetWarmStart();
       return TrackerStatus::Working;
     }
@@ -280,6 +284,7 @@ TrackerStatus OptimizingTracker::track(const TrackerInput& in, double tau, Track
     finishOutput(in, stopCommand(config_, prev_.delta, prev_.V), out);
     return TrackerStatus::Finished;
   }
+  if (config_.solver.horizon_steps > 0) return trackHorizon(in, tau, out);
   detail::StepProblemData d;
   Vars x{};
   setUpProblem(in, d);
@@ -289,7 +294,10 @@ TrackerStatus OptimizingTracker::track(const TrackerInput& in, double tau, Track
   const Vars start = x;
   const TrackerStatus result =
       solve(d, x.data(), out) ? TrackerStatus::Working : fallBack(d, start.data(), x.data());
-  return command(in, x.data(), result, out);
+  const TrackerStatus r = command(in, x.data(), result, out);
+  std::copy(x.begin(), x.end(), plan_->x.begin());
+  plan_->valid = true;
+  return r;
 }
 
 // What the program knows besides the targets: geometry, limits (with kMargin), the previous
@@ -359,6 +367,12 @@ void OptimizingTracker::warmStart(detail::StepProblemData& d, double* x) const {
 // robot's frame (needs the warm start's planes).
 void OptimizingTracker::setTargets(const TrackerInput& in, double tau,
                                    detail::StepProblemData& d) const {
+  setTargets(in, tau, d.horizon, d.step_dt.data(), d.plane.data(), d.target.data());
+}
+
+void OptimizingTracker::setTargets(const TrackerInput& in, double tau, int steps,
+                                   const double* step_dt, const Eigen::Vector3d* plane,
+                                   detail::StepTarget* target) const {
   const RobotGeometry& geom = config_.geometry;
   const RobotLimits& lim = config_.limits;
   const ReferenceSample now = ref_.sampleWithinLeg(tau, leg_);
@@ -368,8 +382,8 @@ void OptimizingTracker::setTargets(const TrackerInput& in, double tau,
   const double e_along = std::cos(chi_now) * ex + std::sin(chi_now) * ey;
   const double e_heading = geom.p() * angleDiff(in.pose.yaw, now.pose.yaw);
   double wheel_speed = 0.0;  // the reference's mean wheel speed
-  for (std::size_t i = 0; i < kWheels; ++i) {
-    const Eigen::Vector2d& P = d.wheel[i];
+  for (int i = 0; i < kWheels; ++i) {
+    const Eigen::Vector2d& P = geom.wheel(i);
     wheel_speed += 0.25 * std::hypot(now.twist.vx - now.twist.omega * P.y(),
                                      now.twist.vy + now.twist.omega * P.x());
   }
@@ -386,14 +400,13 @@ void OptimizingTracker::setTargets(const TrackerInput& in, double tau,
   const double direct_along = drive_accel * direct_span;
 
   double t_end = tau, elapsed = 0.0;
-  for (int k = 0; k < d.horizon; ++k) {
-    const auto kk = static_cast<std::size_t>(k);
-    const double h = d.step_dt[kk];
+  for (int k = 0; k < steps; ++k) {
+    const double h = step_dt[k];
     const ReferenceSample mid = ref_.sampleWithinLeg(t_end + 0.5 * h, leg_);
     t_end += h;
     elapsed += h;
     const ReferenceSample end = ref_.sampleWithinLeg(t_end, leg_);
-    detail::StepTarget& tg = d.target[kk];
+    detail::StepTarget& tg = target[k];
     const double chi = travelAngle(mid, end.pose.yaw);
     tg.cos_chi = std::cos(chi);
     tg.sin_chi = std::sin(chi);
@@ -406,8 +419,8 @@ void OptimizingTracker::setTargets(const TrackerInput& in, double tau,
     const double heading_error = angleDiff(mid.pose.yaw, in.pose.yaw);
     tg.twist = rotateChart(detail::twistToChart(geom, mid.twist), heading_error);
     const Eigen::Vector3d rc = rotateChart(mid.chart, heading_error);
-    const double dn = d.plane[kk].dot(rc);
-    tg.chart = dn > 0.2 ? Eigen::Vector3d(rc / dn) : d.plane[kk];
+    const double dn = plane[k].dot(rc);
+    tg.chart = dn > 0.2 ? Eigen::Vector3d(rc / dn) : plane[k];
   }
 }
 
@@ -417,43 +430,49 @@ void OptimizingTracker::setTargets(const TrackerInput& in, double tau,
 // when that leaves an arc.
 void OptimizingTracker::setSteeringArcs(const TrackerInput& in,
                                         detail::StepProblemData& d) const {
-  const RobotLimits& lim = config_.limits;
   const PerWheel<double>& branch = ref_.legs()[static_cast<std::size_t>(leg_)].branch;
-  const double max_elapsed = kMaxReach / lim.steer_rate_max;
   double elapsed = 0.0;
   for (int k = 0; k < d.horizon; ++k) {
     const auto kk = static_cast<std::size_t>(k);
     elapsed += d.step_dt[kk];
     for (std::size_t i = 0; i < kWheels; ++i) {
-      SteeringArc arc =
-          reachableArc(lim, prev_.delta[i], in.delta[i], std::min(elapsed, max_elapsed));
-      // The measured rate: where the wheel can be by then, plus the lag's lead.
-      const double lag = lim.steer_rate_max * lim.steer_lag_tau;
-      const double up = in.delta[i] + steerReach(in.delta_rate[i], lim.steer_accel_max,
-                                                 lim.steer_rate_max, elapsed) + lag;
-      const double down = in.delta[i] - steerReach(-in.delta_rate[i], lim.steer_accel_max,
-                                                   lim.steer_rate_max, elapsed) - lag;
-      if (std::max(arc.lo, down) <= std::min(arc.hi, up))
-        arc = {std::max(arc.lo, down), std::min(arc.hi, up)};
-      // The steering acceleration of the commands from the previous command's rate: exactly
-      // (enforceLimits' accelArc) in the first step, after it the continuous reach plus half
-      // of what commands changing their rate once a control period gain on it (a dt T / 2).
-      // Measured: with no gain Ipopt times out on random_1, with all of it the paper robot's
-      // crab recovery settles 17 mm off; with half both pass.
-      SteeringArc acc = accelArc(lim, prev_.delta[i], prev_rate_[i], config_.dt);
-      if (k > 0) {
-        const double gain = 0.25 * lim.steer_accel_max * config_.dt * elapsed;
-        acc = {prev_.delta[i] - steerReach(-prev_rate_[i], lim.steer_accel_max,
-                                           lim.steer_rate_max, elapsed) - gain,
-               prev_.delta[i] + steerReach(prev_rate_[i], lim.steer_accel_max,
-                                           lim.steer_rate_max, elapsed) + gain};
-      }
-      if (std::max(arc.lo, acc.lo) <= std::min(arc.hi, acc.hi))
-        arc = {std::max(arc.lo, acc.lo), std::min(arc.hi, acc.hi)};
+      const SteeringArc arc = steeringArc(in, i, k, elapsed);
       d.cone_lo[kk][i] = branch[i] * unit(arc.lo);
       d.cone_hi[kk][i] = branch[i] * unit(arc.hi);
     }
   }
+}
+
+SteeringArc OptimizingTracker::steeringArc(const TrackerInput& in, std::size_t i, int k,
+                                           double elapsed) const {
+  const RobotLimits& lim = config_.limits;
+  const double max_elapsed = kMaxReach / lim.steer_rate_max;
+  SteeringArc arc =
+      reachableArc(lim, prev_.delta[i], in.delta[i], std::min(elapsed, max_elapsed));
+  // The measured rate: where the wheel can be by then, plus the lag's lead.
+  const double lag = lim.steer_rate_max * lim.steer_lag_tau;
+  const double up = in.delta[i] + steerReach(in.delta_rate[i], lim.steer_accel_max,
+                                             lim.steer_rate_max, elapsed) + lag;
+  const double down = in.delta[i] - steerReach(-in.delta_rate[i], lim.steer_accel_max,
+                                               lim.steer_rate_max, elapsed) - lag;
+  if (std::max(arc.lo, down) <= std::min(arc.hi, up))
+    arc = {std::max(arc.lo, down), std::min(arc.hi, up)};
+  // The steering acceleration of the commands from the previous command's rate: exactly
+  // (enforceLimits' accelArc) in the first step, after it the continuous reach plus half
+  // of what commands changing their rate once a control period gain on it (a dt T / 2).
+  // Measured: with no gain Ipopt times out on random_1, with all of it the paper robot's
+  // crab recovery settles 17 mm off; with half both pass.
+  SteeringArc acc = accelArc(lim, prev_.delta[i], prev_rate_[i], config_.dt);
+  if (k > 0) {
+    const double gain = 0.25 * lim.steer_accel_max * config_.dt * elapsed;
+    acc = {prev_.delta[i] - steerReach(-prev_rate_[i], lim.steer_accel_max,
+                                       lim.steer_rate_max, elapsed) - gain,
+           prev_.delta[i] + steerReach(prev_rate_[i], lim.steer_accel_max,
+                                       lim.steer_rate_max, elapsed) + gain};
+  }
+  if (std::max(arc.lo, acc.lo) <= std::min(arc.hi, acc.hi))
+    arc = {std::max(arc.lo, acc.lo), std::min(arc.hi, acc.hi)};
+  return arc;
 }
 
 bool OptimizingTracker::solve(const detail::StepProblemData& d, double* x, TrackerOutput& out) {
@@ -476,9 +495,14 @@ TrackerStatus OptimizingTracker::fallBack(const detail::StepProblemData& d, cons
     ++stats_.fallbacks_shifted;
     return TrackerStatus::FallbackShifted;
   }
-  // Fallback 2: keep the previous command's ICR, brake at the acceleration limit.
-  const RobotGeometry& geom = config_.geometry;
   std::fill(x, x + kMaxVars, 0.0);
+  geometricFallback(d.branch, x);
+  return TrackerStatus::FallbackGeometric;
+}
+
+// Fallback 2: keep the previous command's ICR, brake at the acceleration limit.
+void OptimizingTracker::geometricFallback(const PerWheel<double>& branch, double* x) {
+  const RobotGeometry& geom = config_.geometry;
   const Eigen::Vector3d c = prev_chart_.normalized();
   double wmax = 1e-9;
   for (int i = 0; i < kWheels; ++i) wmax = std::max(wmax, chartWheelVelocity(geom, i, c).norm());
@@ -487,14 +511,13 @@ TrackerStatus OptimizingTracker::fallBack(const detail::StepProblemData& d, cons
   s = std::max(0.0, s - config_.limits.drive_accel_max * config_.dt) / wmax;
   // Sign of the motion along c: that of the previous wheel speeds along the branch.
   double dir = 0.0;
-  for (std::size_t i = 0; i < kWheels; ++i) dir += prev_.V[i] * d.branch[i];
+  for (std::size_t i = 0; i < kWheels; ++i) dir += prev_.V[i] * branch[i];
   x[0] = c.x();
   x[1] = c.y();
   x[2] = c.z();
   x[3] = dir < 0.0 ? -s : s;
   ++stats_.fallbacks_geometric;
   solver_->forgetWarmStart();
-  return TrackerStatus::FallbackGeometric;
 }
 
 // The command of the first step: the constrained algorithm (paper eqs. 46-55) for the chosen
@@ -530,8 +553,6 @@ TrackerStatus OptimizingTracker::command(const TrackerInput& in, double* x, Trac
   out.twist = moving ? twist : Twist{};
   finishOutput(in, cmd, out);
   prev_chart_ = c.normalized();
-  std::copy(x, x + kMaxVars, plan_->x.begin());
-  plan_->valid = true;
   return result;
 }
 

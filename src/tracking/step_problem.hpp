@@ -37,6 +37,7 @@
 #include "fourws/geometry.hpp"
 #include "fourws/pose.hpp"
 #include "fourws/tracking/tracker_config.hpp"
+#include "program.hpp"
 
 namespace fourws::tracking::detail {
 
@@ -92,33 +93,33 @@ void directionToRadiusAzimuth(const StepProblemData& d, double sigma, double bet
 void radiusAzimuthToDirection(const StepProblemData& d, double sigma, const double* rb,
                               double* c_s);
 
-class StepProblem {
+class StepProblem final : public Program {
  public:
   explicit StepProblem(const StepProblemData& data) : d_(data) {}
   const StepProblemData& data() const { return d_; }
-  int variables() const { return kVarsPerStep * d_.horizon; }
-  int constraints() const { return kConstraintsPerStep * d_.horizon; }
+  int variables() const override { return kVarsPerStep * d_.horizon; }
+  int constraints() const override { return kConstraintsPerStep * d_.horizon; }
 
-  void variableBounds(double* lower, double* upper) const;
-  void constraintBounds(double* lower, double* upper) const;
+  void variableBounds(double* lower, double* upper) const override;
+  void constraintBounds(double* lower, double* upper) const override;
 
-  double objective(const double* x) const;
-  void gradient(const double* x, double* grad) const;
-  void constraintValues(const double* x, double* g) const;
+  double objective(const double* x) const override;
+  void gradient(const double* x, double* grad) const override;
+  void constraintValues(const double* x, double* g) const override;
 
   /// Sparse Jacobian: (row, col) pairs in a fixed order, then values in that order.
-  int jacobianNonzeros() const;
-  void jacobianStructure(int* rows, int* cols) const;
-  void jacobianValues(const double* x, double* values) const;
+  int jacobianNonzeros() const override;
+  void jacobianStructure(int* rows, int* cols) const override;
+  void jacobianValues(const double* x, double* values) const override;
 
   /// Lower triangle (row >= col) of the Lagrangian's Hessian, dense.
-  int hessianNonzeros() const { return variables() * (variables() + 1) / 2; }
-  void hessianStructure(int* rows, int* cols) const;
+  int hessianNonzeros() const override { return variables() * (variables() + 1) / 2; }
+  void hessianStructure(int* rows, int* cols) const override;
   void hessianValues(const double* x, double obj_factor, const double* lambda,
-                     double* values) const;
+                     double* values) const override;
 
   /// Largest violation of the constraints (and bounds) at x.
-  double maxViolation(const double* x) const;
+  double maxViolation(const double* x) const override;
 
   /// Variables a constraint depends on (global indices).
   int dependencies(int constraint, int* vars) const;

@@ -1,11 +1,12 @@
 #pragma once
 // Solvers of the per-step program (internal): Ipopt (interior point, exact Hessian from the
-// jets, one application reused with warm starts) and NLopt LD_SLSQP (SQP, exact gradients).
+// jets, one application reused with warm starts) and NLopt LD_SLSQP (SQP, exact gradients),
+// of any Program.
 
 #include <memory>
 
 #include "fourws/tracking/tracker_config.hpp"
-#include "step_problem.hpp"
+#include "program.hpp"
 
 namespace fourws::tracking::detail {
 
@@ -20,9 +21,12 @@ class StepSolver {
   virtual ~StepSolver() = default;
   /// Solves `problem` from the start `x` (variables() values); writes the solution into x.
   /// Never throws.
-  virtual StepSolveOutcome solve(const StepProblem& problem, double* x) = 0;
+  virtual StepSolveOutcome solve(const Program& problem, double* x) = 0;
   /// Forgets the multipliers of the last solve (the next solve starts cold).
   virtual void forgetWarmStart() = 0;
+  /// Receding horizon: the next solve's multipliers are the last solve's moved `vars`
+  /// variables and `rows` constraints towards the front (the last ones kept), as the plan is.
+  virtual void shiftWarmStart(int vars, int rows) = 0;
 };
 
 std::unique_ptr<StepSolver> makeIpoptStepSolver(const SolverSettings& settings);

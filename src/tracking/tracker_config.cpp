@@ -11,6 +11,8 @@ void TrackerWeights::validate() const {
   detail::requireFiniteNonNegative("weights.twist", twist);
   detail::requireFiniteNonNegative("weights.icr", icr);
   detail::requireFiniteNonNegative("weights.icr_change", icr_change);
+  detail::requireFiniteNonNegative("weights.steering", steering);
+  detail::requireFiniteNonNegative("weights.terminal", terminal);
   if (cross_track + along_track + heading == 0.0)
     detail::invalid("weights.cross_track", cross_track,
                     "> 0 when along_track and heading are 0 (nothing would be tracked)");
@@ -20,6 +22,10 @@ void SolverSettings::validate() const {
   if (horizon < 1 || horizon > 4)
     detail::invalid("solver.horizon", static_cast<double>(horizon), "an integer in [1, 4]");
   detail::requireFinitePositive("solver.horizon_step", horizon_step);
+  if (horizon_steps != 0 && (horizon_steps < 2 || horizon_steps > 100))
+    detail::invalid("solver.horizon_steps", static_cast<double>(horizon_steps),
+                    "0 (off) or an integer in [2, 100]");
+  detail::requireFinitePositive("solver.horizon_dt", horizon_dt);
   if (max_iterations < 1)
     detail::invalid("solver.max_iterations", static_cast<double>(max_iterations), ">= 1");
   detail::requireFinitePositive("solver.max_cpu_time", max_cpu_time);
@@ -27,6 +33,15 @@ void SolverSettings::validate() const {
   detail::requireFinitePositive("solver.radius_max", radius_max);
   if (!(radius_max > radius_min))
     detail::invalid("solver.radius_max", radius_max, "> solver.radius_min");
+}
+
+int horizonSteps(const TrackerConfig& c) {
+  return c.solver.horizon_steps > 0 ? c.solver.horizon_steps : c.solver.horizon;
+}
+
+double horizonSeconds(const TrackerConfig& c) {
+  const double later = c.solver.horizon_steps > 0 ? c.solver.horizon_dt : c.solver.horizon_step;
+  return c.dt + (horizonSteps(c) - 1) * later;
 }
 
 void TrackerConfig::validate() const {

@@ -36,6 +36,7 @@
 
 #include <memory>
 
+#include "fourws/tracking/command_limits.hpp"
 #include "fourws/tracking/reference_clock.hpp"
 #include "fourws/tracking/tracker.hpp"
 
@@ -44,7 +45,9 @@ namespace fourws::tracking {
 namespace detail {
 class StepSolver;
 struct StepProblemData;
+struct StepTarget;
 struct StepPlan;
+struct HorizonState;
 }
 
 class OptimizingTracker final : public Tracker {
@@ -71,9 +74,18 @@ class OptimizingTracker final : public Tracker {
   void setUpProblem(const TrackerInput& in, detail::StepProblemData& d) const;
   void warmStart(detail::StepProblemData& d, double* x) const;
   void setTargets(const TrackerInput& in, double tau, detail::StepProblemData& d) const;
+  void setTargets(const TrackerInput& in, double tau, int steps, const double* step_dt,
+                  const Eigen::Vector3d* plane, detail::StepTarget* target) const;
   void setSteeringArcs(const TrackerInput& in, detail::StepProblemData& d) const;
+  /// Wheel i's steering arc at the end of horizon step k, `elapsed` s from now.
+  SteeringArc steeringArc(const TrackerInput& in, std::size_t i, int k, double elapsed) const;
   bool solve(const detail::StepProblemData& d, double* x, TrackerOutput& out);
   TrackerStatus fallBack(const detail::StepProblemData& d, const double* start, double* x);
+  void geometricFallback(const PerWheel<double>& branch, double* x);
+  // The receding horizon (horizon_tracking.cpp), instead of the short program's steps.
+  TrackerStatus trackHorizon(const TrackerInput& in, double tau, TrackerOutput& out);
+  void setUpHorizon(const TrackerInput& in);
+  void warmStartHorizon(double* x);
   TrackerStatus command(const TrackerInput& in, double* x, TrackerStatus result,
                         TrackerOutput& out);
   void finishOutput(const TrackerInput& in, WheelCommands cmd, TrackerOutput& out);
@@ -84,6 +96,7 @@ class OptimizingTracker final : public Tracker {
   ReferenceTrajectory ref_;
   std::unique_ptr<detail::StepSolver> solver_;
   std::unique_ptr<detail::StepPlan> plan_;  ///< the last solution (the next warm start)
+  std::unique_ptr<detail::HorizonState> horizon_;  ///< the receding horizon's program and plan
   bool initialized_ = false;
   TrackerMode mode_ = TrackerMode::Resteering;
   int leg_ = 0;

@@ -17,6 +17,11 @@ struct TrackerWeights {
   double twist = 10.0;         ///< (s/m)^2 on the twist error against the reference (speed)
   double icr = 1.0;            ///< on the chart distance to the reference's ICR direction
   double icr_change = 20.0;    ///< on the chart change per step (steering motion)
+  /// Receding horizon only: (s/rad)^2 on the steering travel, sum_i (delta_i change)^2 / step
+  /// length (the integral of the squared steering rate).
+  double steering = 0.05;
+  /// Receding horizon only: factor (>= 1 is usual) on the last step's pose error.
+  double terminal = 5.0;
   /// @throws std::invalid_argument naming the field.
   void validate() const;
 };
@@ -37,9 +42,14 @@ enum class IcrChart {
 
 /// Settings of the per-step nonlinear program.
 struct SolverSettings {
-  /// Horizon steps (1..4): the first lasts one control period, the others horizon_step each.
+  /// The short program's steps (1..4, used when horizon_steps is 0): the first lasts one
+  /// control period, the others horizon_step each.
   int horizon = 2;
   double horizon_step = 0.1;   ///< s, > 0
+  /// The receding-horizon program (horizon_problem.hpp): 0 = off (the short program above),
+  /// else its steps (2..100): one control period, then horizon_dt each.
+  int horizon_steps = 0;
+  double horizon_dt = 0.1;  ///< s, > 0
   int max_iterations = 25;  ///< >= 1 (Ipopt iterations / NLopt evaluations / 4)
   /// s, > 0, per step. A step that hits it falls back; since CPU time depends on the machine,
   /// a run is deterministic per seed only when no step hits this limit.
@@ -52,6 +62,11 @@ struct SolverSettings {
   /// @throws std::invalid_argument naming the field.
   void validate() const;
 };
+
+struct TrackerConfig;
+/// Seconds the tracker's program looks ahead, and its steps (either program).
+double horizonSeconds(const TrackerConfig& config);
+int horizonSteps(const TrackerConfig& config);
 
 /// Everything a tracker needs besides the reference.
 struct TrackerConfig {

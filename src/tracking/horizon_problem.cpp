@@ -1,0 +1,478 @@
+#include "horizon_problem.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include "jet.hpp"
+
+namespace fourws::tracking::detail {
+namespace {
+
+constexpr double kInfBound = 1e19;  // Ipopt's "no bound"
+constexpr int V = kHorizonVars;
+constexpr int kDiag = V * (V + 1) / 2;  // a step's lower triangle
+constexpr int kBlock = kDiag + V * V;   // and the block of its rows with step k - 1's columns
+constexpr int kSlots = 8;
+constexpr int kTerms = 4;  // objective terms per step (see termValue)
+
+using std::cos;
+using std::sin;
+using std::sqrt;
+
+// Offsets of a step's variables.
+constexpr int kC = 0, kS = 3, kPose = 4, kDelta = 7;
+
+// The values a row or an objective term reads, in its own order: variable `var[j]`, or the
+// constant val[j] where var[j] < 0 (quantities before step 0).
+struct Slots {
+  int n = 0;
+  std::array<int, kSlots> var{};
+  std::array<double, kSlots> val{};
+  void add(int v) { var[static_cast<std::size_t>(n++)] = v; }
+  void constant(double x) {
+    var[static_cast<std::size_t>(n)] = -1;
+    val[static_cast<std::size_t>(n++)] = x;
+  }
+};
+
+int at(int k, int offset) { return V * k + offset; }
+
+void addChart(Slots& s, int k) {
+  for (int j = 0; j < 3; ++j) s.add(at(k, kC + j));
+}
+void addMotion(Slots& s, int k) {
+  addChart(s, k);
+  s.add(at(k, kS));
+}
+
+void rowSlots(const HorizonData& d, int c, Slots& s) {
+  const int k = c / kHorizonRows, m = c % kHorizonRows;
+  s.n = 0;
+  if (m == 0) return addChart(s, k);
+  if (m <= 3) {
+    const int j = m - 1;
+    const double start[3] = {d.start.x, d.start.y, d.start.yaw};
+    s.add(at(k, kPose + j));
+    if (k > 0) s.add(at(k - 1, kPose + j)); else s.constant(start[j]);
+    if (j < 2) {
+      if (k > 0) s.add(at(k - 1, kPose + 2)); else s.constant(d.start.yaw);
+      addMotion(s, k);
+    } else {
+      s.add(at(k, kC + 2));
+      s.add(at(k, kS));
+    }
+    return;
+  }
+  if (m <= 11) {
+    addChart(s, k);
+    s.add(at(k, kDelta + (m - 4) % 4));
+    return;
+  }
+  if (m <= 23) {
+    addMotion(s, k);
+    if (m >= 20 && k > 0) addMotion(s, k - 1);
+    return;
+  }
+  const int i = (m - 24) % 4;
+  const double dp = d.delta_prev[static_cast<std::size_t>(i)];
+  s.add(at(k, kDelta + i));
+  if (k > 0) s.add(at(k - 1, kDelta + i)); else s.constant(dp);
+  if (m >= 28 && k > 0) {
+    if (k > 1) s.add(at(k - 2, kDelta + i)); else s.constant(dp);
+  }
+}
+
+template <class T>
+void wheelVelocity(const HorizonData& d, int i, const T* c, T& wx, T& wy) {
+  const Eigen::Vector2d& P = d.wheel[static_cast<std::size_t>(i)];
+  const T r = c[2] * (1.0 / d.p);
+  wx = c[0] - r * P.y();
+  wy = c[1] + r * P.x();
+}
+
+// b_i s n_i(c): the signed wheel speed of the program (chart + speed slots).
+template <class T>
+T driveSpeed(const HorizonData& d, int i, const T* cs) {
+  T wx, wy;
+  wheelVelocity(d, i, cs, wx, wy);
+  const double e2 = d.norm_eps * d.norm_eps;
+  return d.branch[static_cast<std::size_t>(i)] * (cs[3] * sqrt(wx * wx + wy * wy + e2));
+}
+
+template <class T>
+T rowValue(const HorizonData& d, int c, const T* s) {
+  const int k = c / kHorizonRows, m = c % kHorizonRows;
+  const auto kk = static_cast<std::size_t>(k);
+  const double h = d.h[kk];
+  if (m == 0) {
+    const Eigen::Vector3d& n = d.plane[kk];
+    return n.x() * s[0] + n.y() * s[1] + n.z() * s[2];
+  }
+  if (m <= 2) {  // X, Y: slots pose_k, pose_{k-1}, Theta_{k-1}, cx, cy, cw, s
+    const T mid = s[2] + s[5] * s[6] * (0.5 * h / d.p);
+    const T vx = s[6] * s[3], vy = s[6] * s[4];
+    const T step = m == 1 ? cos(mid) * vx - sin(mid) * vy : sin(mid) * vx + cos(mid) * vy;
+    return s[0] - s[1] - h * step;
+  }
+  if (m == 3) return s[0] - s[1] - s[2] * s[3] * (h / d.p);  // Theta: slots Th_k, Th_k-1, cw, s
+  if (m <= 11) {
+    const int i = (m - 4) % 4;
+    T wx, wy;
+    wheelVelocity(d, i, s, wx, wy);
+    const T cd = cos(s[3]), sd = sin(s[3]);
+    if (m <= 7) return sd * wx - cd * wy;
+    return d.branch[static_cast<std::size_t>(i)] * (cd * wx + sd * wy);
+  }
+  if (m <= 19) {
+    T wx, wy;
+    wheelVelocity(d, (m - 12) % 4, s, wx, wy);
+    const T n2 = wx * wx + wy * wy;
+    if (m <= 15) return (s[3] * s[3]) * n2 * (1.0 / (d.v_max * d.v_max));
+    const T s2 = s[3] * s[3];
+    const T cws = s[2] * (1.0 / (d.p * d.mu_g));
+    return (s2 * s2) * n2 * (cws * cws);
+  }
+  if (m <= 23) {
+    const int i = m - 20;
+    const T v = driveSpeed(d, i, s);
+    if (k == 0) return v - d.V_prev[static_cast<std::size_t>(i)];
+    return v - driveSpeed(d, i, s + 4);
+  }
+  if (m <= 27) return s[0] - s[1];
+  const T rate = (s[0] - s[1]) * (1.0 / h);
+  if (k == 0) return rate - d.rate_prev[static_cast<std::size_t>(m - 28)];
+  return rate - (s[1] - s[2]) * (1.0 / d.h[kk - 1]);
+}
+
+bool linearRow(int c) {
+  const int m = c % kHorizonRows;
+  return m == 0 || m >= 24;
+}
+
+void termSlots(const HorizonData& d, int k, int t, Slots& s) {
+  s.n = 0;
+  if (t == 0) {
+    for (int j = 0; j < 3; ++j) s.add(at(k, kPose + j));
+  } else if (t == 1) {
+    addMotion(s, k);
+  } else if (t == 2) {
+    addChart(s, k);
+    for (int j = 0; j < 3; ++j) {
+      if (k > 0) s.add(at(k - 1, kC + j)); else s.constant(d.chart_prev[j]);
+    }
+  } else {
+    for (int i = 0; i < 4; ++i) s.add(at(k, kDelta + i));
+    for (int i = 0; i < 4; ++i) {
+      if (k > 0) s.add(at(k - 1, kDelta + i));
+      else s.constant(d.delta_prev[static_cast<std::size_t>(i)]);
+    }
+  }
+}
+
+template <class T>
+T termValue(const HorizonData& d, int k, int t, const T* s) {
+  const auto kk = static_cast<std::size_t>(k);
+  const TrackerWeights& w = d.weights;
+  const StepTarget& r = d.target[kk];
+  if (t == 0) {  // pose error
+    const T ex = s[0] - r.x, ey = s[1] - r.y;
+    const T ea = r.cos_chi * ex + r.sin_chi * ey;
+    const T ec = r.cos_chi * ey - r.sin_chi * ex;
+    const T eh = (s[2] - r.yaw) * d.p;
+    const double f = k + 1 == d.steps ? w.terminal : 1.0;
+    return f * (w.cross_track * (ec * ec) + w.along_track * (ea * ea) + w.heading * (eh * eh));
+  }
+  if (t == 1) {  // twist error and distance to the reference's direction
+    const T tx = s[3] * s[0] - r.twist.x(), ty = s[3] * s[1] - r.twist.y(),
+            tw = s[3] * s[2] - r.twist.z();
+    const T qx = s[0] - r.chart.x(), qy = s[1] - r.chart.y(), qw = s[2] - r.chart.z();
+    return w.twist * (tx * tx + ty * ty + tw * tw) + w.icr * (qx * qx + qy * qy + qw * qw);
+  }
+  if (t == 2) {
+    const T dx = s[0] - s[3], dy = s[1] - s[4], dw = s[2] - s[5];
+    return w.icr_change * (dx * dx + dy * dy + dw * dw);
+  }
+  T sum(0.0);
+  for (int i = 0; i < 4; ++i) {
+    const T dd = s[i] - s[i + 4];
+    sum += dd * dd;
+  }
+  return (w.steering / d.h[kk]) * sum;
+}
+
+double slotValue(const Slots& s, int j, const double* x) {
+  const auto jj = static_cast<std::size_t>(j);
+  return s.var[jj] >= 0 ? x[s.var[jj]] : s.val[jj];
+}
+
+template <bool H, class F>
+Jet<kSlots, H> jetOf(const Slots& s, const double* x, F f) {
+  std::array<Jet<kSlots, H>, kSlots> a{};
+  for (int j = 0; j < s.n; ++j) {
+    const double v = slotValue(s, j, x);
+    a[static_cast<std::size_t>(j)] =
+        s.var[static_cast<std::size_t>(j)] >= 0 ? Jet<kSlots, H>::variable(v, j) : Jet<kSlots, H>(v);
+  }
+  return f(a.data());
+}
+
+template <class F>
+double valueOf(const Slots& s, const double* x, F f) {
+  std::array<double, kSlots> a{};
+  for (int j = 0; j < s.n; ++j) a[static_cast<std::size_t>(j)] = slotValue(s, j, x);
+  return f(a.data());
+}
+
+// Position of the Hessian entry (i, j), i >= j, in hessianStructure's order.
+int hessianIndex(int i, int j) {
+  const int ki = i / V, kj = j / V, li = i % V, lj = j % V;
+  const int base = ki == 0 ? 0 : kDiag + (ki - 1) * kBlock;
+  return ki == kj ? base + tri(li, lj) : base + kDiag + li * V + lj;
+}
+
+// Adds factor * the Hessian of a jet over slots `s` to `values`.
+template <class J>
+void scatterHessian(const Slots& s, const J& jet, double factor, double* values) {
+  for (int a = 0; a < s.n; ++a) {
+    const int va = s.var[static_cast<std::size_t>(a)];
+    if (va < 0) continue;
+    for (int b = 0; b <= a; ++b) {
+      const int vb = s.var[static_cast<std::size_t>(b)];
+      if (vb < 0) continue;
+      const double hv = jet.h[static_cast<std::size_t>(tri(a, b))];
+      if (hv == 0.0) continue;
+      values[hessianIndex(std::max(va, vb), std::min(va, vb))] += factor * hv;
+    }
+  }
+}
+
+}  // namespace
+
+void HorizonData::resize(int n) {
+  steps = n;
+  const auto nn = static_cast<std::size_t>(n);
+  h.resize(nn);
+  plane.resize(nn);
+  target.resize(nn);
+}
+
+int HorizonProblem::dependencies(int c, int* vars) const {
+  Slots s;
+  rowSlots(d_, c, s);
+  int n = 0;
+  for (int j = 0; j < s.n; ++j)
+    if (s.var[static_cast<std::size_t>(j)] >= 0) vars[n++] = s.var[static_cast<std::size_t>(j)];
+  return n;
+}
+
+void HorizonProblem::variableBounds(double* lower, double* upper) const {
+  for (int k = 0; k < d_.steps; ++k) {
+    double* lo = lower + V * k;
+    double* hi = upper + V * k;
+    for (int j = 0; j < 3; ++j) {
+      lo[kC + j] = -d_.chart_bound;
+      hi[kC + j] = d_.chart_bound;
+      lo[kPose + j] = -d_.pose_bound;
+      hi[kPose + j] = d_.pose_bound;
+    }
+    lo[kS] = -d_.speed_bound;
+    hi[kS] = d_.speed_bound;
+    for (std::size_t i = 0; i < kWheels; ++i) {
+      lo[kDelta + static_cast<int>(i)] = k == 0 ? d_.first_lo[i] : d_.range_lo;
+      hi[kDelta + static_cast<int>(i)] = k == 0 ? d_.first_hi[i] : d_.range_hi;
+    }
+  }
+}
+
+void HorizonProblem::constraintBounds(double* lower, double* upper) const {
+  for (int c = 0; c < constraints(); ++c) {
+    const int k = c / kHorizonRows, m = c % kHorizonRows;
+    const double h = d_.h[static_cast<std::size_t>(k)];
+    double lo = 0.0, hi = 0.0;
+    if (m == 0) {
+      lo = hi = 1.0;
+    } else if (m <= 7) {
+      lo = hi = 0.0;
+    } else if (m <= 11) {
+      hi = kInfBound;
+    } else if (m <= 19) {
+      lo = -kInfBound;
+      hi = 1.0;
+    } else if (m <= 23) {
+      const double dv = d_.drive_accel * h;
+      hi = std::max(0.5 * dv, dv - d_.drive_slack);
+      lo = -hi;
+    } else if (m <= 27) {
+      hi = d_.rate_max * h;
+      lo = -hi;
+    } else {
+      hi = d_.accel_max * (k == 0 ? h : 0.5 * (h + d_.h[static_cast<std::size_t>(k - 1)]));
+      lo = -hi;
+    }
+    lower[c] = lo;
+    upper[c] = hi;
+  }
+}
+
+double HorizonProblem::objective(const double* x) const {
+  double J = 0.0;
+  Slots s;
+  for (int k = 0; k < d_.steps; ++k)
+    for (int t = 0; t < kTerms; ++t) {
+      termSlots(d_, k, t, s);
+      J += valueOf(s, x, [&](const double* v) { return termValue(d_, k, t, v); });
+    }
+  return J;
+}
+
+void HorizonProblem::gradient(const double* x, double* grad) const {
+  std::fill(grad, grad + variables(), 0.0);
+  Slots s;
+  for (int k = 0; k < d_.steps; ++k)
+    for (int t = 0; t < kTerms; ++t) {
+      termSlots(d_, k, t, s);
+      const auto j = jetOf<false>(s, x, [&](const auto* v) { return termValue(d_, k, t, v); });
+      for (int a = 0; a < s.n; ++a)
+        if (s.var[static_cast<std::size_t>(a)] >= 0)
+          grad[s.var[static_cast<std::size_t>(a)]] += j.g[static_cast<std::size_t>(a)];
+    }
+}
+
+void HorizonProblem::constraintValues(const double* x, double* g) const {
+  Slots s;
+  for (int c = 0; c < constraints(); ++c) {
+    rowSlots(d_, c, s);
+    g[c] = valueOf(s, x, [&](const double* v) { return rowValue(d_, c, v); });
+  }
+}
+
+int HorizonProblem::jacobianNonzeros() const {
+  int n = 0;
+  std::array<int, kSlots> deps{};
+  for (int c = 0; c < constraints(); ++c) n += dependencies(c, deps.data());
+  return n;
+}
+
+void HorizonProblem::jacobianStructure(int* rows, int* cols) const {
+  std::array<int, kSlots> deps{};
+  int n = 0;
+  for (int c = 0; c < constraints(); ++c) {
+    const int nd = dependencies(c, deps.data());
+    for (int a = 0; a < nd; ++a, ++n) {
+      rows[n] = c;
+      cols[n] = deps[static_cast<std::size_t>(a)];
+    }
+  }
+}
+
+void HorizonProblem::jacobianValues(const double* x, double* values) const {
+  Slots s;
+  int n = 0;
+  for (int c = 0; c < constraints(); ++c) {
+    rowSlots(d_, c, s);
+    const auto j = jetOf<false>(s, x, [&](const auto* v) { return rowValue(d_, c, v); });
+    for (int a = 0; a < s.n; ++a)
+      if (s.var[static_cast<std::size_t>(a)] >= 0) values[n++] = j.g[static_cast<std::size_t>(a)];
+  }
+}
+
+int HorizonProblem::hessianNonzeros() const {
+  return d_.steps == 0 ? 0 : kDiag + (d_.steps - 1) * kBlock;
+}
+
+void HorizonProblem::hessianStructure(int* rows, int* cols) const {
+  int n = 0;
+  for (int k = 0; k < d_.steps; ++k) {
+    for (int i = 0; i < V; ++i)
+      for (int j = 0; j <= i; ++j, ++n) {
+        rows[n] = V * k + i;
+        cols[n] = V * k + j;
+      }
+    if (k == 0) continue;
+    for (int i = 0; i < V; ++i)
+      for (int j = 0; j < V; ++j, ++n) {
+        rows[n] = V * k + i;
+        cols[n] = V * (k - 1) + j;
+      }
+  }
+}
+
+void HorizonProblem::hessianValues(const double* x, double obj_factor, const double* lambda,
+                                   double* values) const {
+  std::fill(values, values + hessianNonzeros(), 0.0);
+  Slots s;
+  if (obj_factor != 0.0) {
+    for (int k = 0; k < d_.steps; ++k)
+      for (int t = 0; t < kTerms; ++t) {
+        termSlots(d_, k, t, s);
+        const auto j = jetOf<true>(s, x, [&](const auto* v) { return termValue(d_, k, t, v); });
+        scatterHessian(s, j, obj_factor, values);
+      }
+  }
+  for (int c = 0; c < constraints(); ++c) {
+    if (linearRow(c) || lambda[c] == 0.0) continue;
+    rowSlots(d_, c, s);
+    const auto j = jetOf<true>(s, x, [&](const auto* v) { return rowValue(d_, c, v); });
+    scatterHessian(s, j, lambda[c], values);
+  }
+}
+
+namespace {
+
+double violation(const HorizonProblem& p, const double* x, int rows, int vars) {
+  const auto m = static_cast<std::size_t>(p.constraints());
+  const auto n = static_cast<std::size_t>(p.variables());
+  std::vector<double>& buf = p.data().scratch;
+  if (buf.size() < 3 * m + 2 * n) buf.resize(3 * m + 2 * n);
+  double* g = buf.data();
+  double* lo = g + m;
+  double* hi = lo + m;
+  double* xl = hi + m;
+  double* xu = xl + n;
+  p.constraintValues(x, g);
+  p.constraintBounds(lo, hi);
+  p.variableBounds(xl, xu);
+  double v = 0.0;
+  for (int c = 0; c < rows; ++c) {
+    const auto cc = static_cast<std::size_t>(c);
+    if (!std::isfinite(g[cc])) return std::numeric_limits<double>::infinity();
+    v = std::max({v, lo[cc] - g[cc], g[cc] - hi[cc]});
+  }
+  for (int j = 0; j < vars; ++j) {
+    const auto jj = static_cast<std::size_t>(j);
+    if (!std::isfinite(x[j])) return std::numeric_limits<double>::infinity();
+    v = std::max({v, xl[jj] - x[j], x[j] - xu[jj]});
+  }
+  return v;
+}
+
+}  // namespace
+
+double HorizonProblem::maxViolation(const double* x) const {
+  return violation(*this, x, constraints(), variables());
+}
+
+double HorizonProblem::firstStepViolation(const double* x) const {
+  return violation(*this, x, kHorizonRows, kHorizonVars);
+}
+
+void propagatePoses(const HorizonData& d, double* x) {
+  double px = d.start.x, py = d.start.y, yaw = d.start.yaw;
+  for (int k = 0; k < d.steps; ++k) {
+    double* v = x + V * k;
+    const double h = d.h[static_cast<std::size_t>(k)];
+    const double om = v[kS] * v[kC + 2] / d.p;
+    const double mid = yaw + 0.5 * h * om;
+    const double vx = v[kS] * v[kC], vy = v[kS] * v[kC + 1];
+    px += h * (std::cos(mid) * vx - std::sin(mid) * vy);
+    py += h * (std::sin(mid) * vx + std::cos(mid) * vy);
+    yaw += h * om;
+    v[kPose] = px;
+    v[kPose + 1] = py;
+    v[kPose + 2] = yaw;
+  }
+}
+
+}  // namespace fourws::tracking::detail

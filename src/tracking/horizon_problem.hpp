@@ -1,0 +1,108 @@
+#pragma once
+// The receding-horizon program of the optimizing tracker (internal).
+//
+// N steps; step 0 lasts one control period, the others horizon_dt each. Multiple shooting:
+// step k's variables (kHorizonVars of them, at kHorizonVars * k) are its motion in the chart
+// of step_problem.hpp (c_x, c_y, c_w, s: twist s (c_x, c_y, c_w / p)), the pose at its end
+// (X, Y, Theta) and the constrained algorithm's steering angle of each wheel at it
+// (delta_1..4), so that every constraint and every objective term depends on the variables of
+// at most three consecutive steps and the Jacobian and the Hessian are banded by step.
+//
+// Rows of step k (kHorizonRows of them, at kHorizonRows * k), with w_i = w_i(c_k) the wheel
+// velocities per unit speed (chart.hpp) and b_i the leg's drive branch:
+//   0       n_k . c_k = 1                                   (chart plane)
+//   1..3    pose_k = pose_{k-1} + h_k (R(mid) (s c_x, s c_y), s c_w / p),
+//           mid = Theta_{k-1} + h_k s c_w / (2 p)          (midpoint rule; pose_{-1} = start)
+//   4..7    sin(delta_i) w_x - cos(delta_i) w_y = 0         (delta_i on w_i's line)
+//   8..11   b_i (cos(delta_i) w_x + sin(delta_i) w_y) >= 0  (and along b_i w_i: eqs. 46-49)
+//   12..15  s^2 |w_i|^2 / v_max^2 <= 1                      (eq. 44/56 speed)
+//   16..19  (s^2 |w_i| |c_w| / (p mu g))^2 <= 1             (eq. 44/56 friction)
+//   20..23  |b_i s n_i(c_k) - (same at k-1)| <= a_drive h_k (n_i = sqrt(|w_i|^2 + eps^2);
+//           at k = 0 the previous command's V_i)
+//   24..27  |delta_k - delta_{k-1}| <= rate_max h_k         (steering rate; delta_{-1} the
+//           previous command)
+//   28..31  |(delta_k - delta_{k-1}) / h_k - (delta_{k-1} - delta_{k-2}) / h_{k-1}|
+//             <= accel_max (h_k + h_{k-1}) / 2              (steering acceleration; at k = 0
+//           against the previous command's rate, over h_0)
+// Bounds: delta_i in the steering range; at k = 0 in the arc enforceLimits allows (rate,
+// lead, acceleration: command_limits.hpp), so that the first step is sent unclamped.
+// Objective: per step the pose error against the timed target (cross-track, along-track,
+// p * heading; the last step times `terminal`), the twist error (speed), the chart's distance
+// to the reference's direction, its change, and the steering travel
+// steering * sum_i (delta_k - delta_{k-1})^2 / h_k (the integral of the squared rate).
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "fourws/geometry.hpp"
+#include "fourws/pose.hpp"
+#include "fourws/tracking/tracker_config.hpp"
+#include "program.hpp"
+#include "step_problem.hpp"
+
+namespace fourws::tracking::detail {
+
+inline constexpr int kHorizonVars = 11;
+inline constexpr int kHorizonRows = 32;
+
+struct HorizonData {
+  int steps = 0;
+  std::vector<double> h;  ///< step lengths, s
+  PerWheel<Eigen::Vector2d> wheel{};
+  double p = 1.0, v_max = 1.0, mu_g = 1.0;
+  double drive_accel = 1.0;  ///< m/s^2 (the speed change per step: times h_k)
+  double drive_slack = 0.0;  ///< m/s taken off each step's drive-acceleration bound
+  double rate_max = 1.0, accel_max = 1.0;  ///< steering, rad/s and rad/s^2
+  double range_lo = -1.5, range_hi = 1.5;  ///< steering range, rad
+  PerWheel<double> first_lo{}, first_hi{};  ///< step 0's steering arcs
+  PerWheel<double> branch{};
+  PerWheel<double> V_prev{}, delta_prev{}, rate_prev{};  ///< the previous command
+  std::vector<Eigen::Vector3d> plane;
+  Pose2 start;
+  std::vector<StepTarget> target;
+  Eigen::Vector3d chart_prev{1.0, 0.0, 0.0};
+  TrackerWeights weights{};
+  double speed_bound = 3.0, chart_bound = 10.0, pose_bound = 1e6;
+  double norm_eps = 1e-3;
+  mutable std::vector<double> scratch;  ///< maxViolation's buffers (no allocation per step)
+  /// Sizes the step vectors for `n` steps (keeps their capacity).
+  void resize(int n);
+};
+
+class HorizonProblem final : public Program {
+ public:
+  /// `data` must outlive the problem.
+  explicit HorizonProblem(const HorizonData& data) : d_(data) {}
+  const HorizonData& data() const { return d_; }
+  int variables() const override { return kHorizonVars * d_.steps; }
+  int constraints() const override { return kHorizonRows * d_.steps; }
+  void variableBounds(double* lower, double* upper) const override;
+  void constraintBounds(double* lower, double* upper) const override;
+  double objective(const double* x) const override;
+  void gradient(const double* x, double* grad) const override;
+  void constraintValues(const double* x, double* g) const override;
+  int jacobianNonzeros() const override;
+  void jacobianStructure(int* rows, int* cols) const override;
+  void jacobianValues(const double* x, double* values) const override;
+  /// Block tridiagonal: each step's lower triangle, and the block of step k's rows and step
+  /// k - 1's columns.
+  int hessianNonzeros() const override;
+  void hessianStructure(int* rows, int* cols) const override;
+  void hessianValues(const double* x, double obj_factor, const double* lambda,
+                     double* values) const override;
+  double maxViolation(const double* x) const override;
+  /// maxViolation restricted to step 0's rows and variables.
+  double firstStepViolation(const double* x) const;
+
+  /// Variables row `c` depends on (global indices, at most 8), in the order of its slots.
+  int dependencies(int c, int* vars) const;
+
+ private:
+  const HorizonData& d_;
+};
+
+/// Poses of the steps of x from their motions, by the dynamics rows (a consistent warm start).
+void propagatePoses(const HorizonData& d, double* x);
+
+}  // namespace fourws::tracking::detail

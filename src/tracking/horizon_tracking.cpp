@@ -1,0 +1,128 @@
+// The optimizing tracker's receding-horizon step (horizon_problem.hpp): set up, warm start
+// from the shifted plan, solve, fall back, command the first step.
+#include <algorithm>
+#include <cmath>
+
+#include "fourws/tracking/command_limits.hpp"
+#include "fourws/tracking/optimizing_tracker.hpp"
+#include "chart.hpp"
+#include "horizon_state.hpp"
+#include "step_solver.hpp"
+
+namespace fourws::tracking {
+namespace {
+
+// As in optimizing_tracker.cpp: limits with a relative margin, solutions feasible to this,
+// the drive-acceleration slack of the program's smoothed wheel speed.
+constexpr double kMargin = 1.0 - 1e-6;
+constexpr double kFeasible = 1e-7;
+constexpr double kDriveSlack = 1e-5;
+// rad kept inside the first step's steering arcs: the alignment rows hold to the solver's
+// tolerance, so the command's angle (from the chart) may differ from delta_0 by ~1e-8.
+constexpr double kArcInset = 1e-7;
+constexpr double kNoBound = 1e19;
+
+}  // namespace
+
+TrackerStatus OptimizingTracker::trackHorizon(const TrackerInput& in, double tau,
+                                              TrackerOutput& out) {
+  detail::HorizonState& H = *horizon_;
+  detail::HorizonData& d = H.data;
+  setUpHorizon(in);
+  warmStartHorizon(H.x.data());
+  setTargets(in, tau, d.steps, d.h.data(), d.plane.data(), d.target.data());
+  std::copy(H.x.begin(), H.x.end(), H.start.begin());
+  const detail::HorizonProblem problem(d);
+  out.solver_ran = true;
+  const detail::StepSolveOutcome res = solver_->solve(problem, H.x.data());
+  out.iterations = res.iterations;
+  TrackerStatus result = TrackerStatus::Working;
+  if (res.converged && problem.maxViolation(H.x.data()) <= kFeasible) {
+    solver_->shiftWarmStart(detail::kHorizonVars, detail::kHorizonRows);
+  } else if (H.plan_valid && problem.firstStepViolation(H.start.data()) <= kFeasible) {
+    std::copy(H.start.begin(), H.start.end(), H.x.begin());
+    ++stats_.fallbacks_shifted;
+    result = TrackerStatus::FallbackShifted;
+  } else {
+    geometricFallback(d.branch, H.x.data());
+    result = TrackerStatus::FallbackGeometric;
+  }
+  const TrackerStatus r = command(in, H.x.data(), result, out);
+  H.plan_valid = result != TrackerStatus::FallbackGeometric;
+  if (H.plan_valid) std::copy(H.x.begin(), H.x.end(), H.plan.begin());
+  return r;
+}
+
+void OptimizingTracker::setUpHorizon(const TrackerInput& in) {
+  const RobotGeometry& geom = config_.geometry;
+  const RobotLimits& lim = config_.limits;
+  detail::HorizonData& d = horizon_->data;
+  const int n = config_.solver.horizon_steps;
+  d.resize(n);
+  for (int k = 0; k < n; ++k)
+    d.h[static_cast<std::size_t>(k)] = k == 0 ? config_.dt : config_.solver.horizon_dt;
+  for (int i = 0; i < kWheels; ++i) d.wheel[static_cast<std::size_t>(i)] = geom.wheel(i);
+  d.p = geom.p();
+  d.v_max = lim.v_max * kMargin;
+  d.mu_g = lim.mu * lim.g * kMargin;
+  d.drive_accel = lim.drive_accel_max * kMargin;
+  d.drive_slack = kDriveSlack;
+  d.rate_max = lim.steer_rate_max * kMargin;
+  d.accel_max = lim.steer_accel_max * kMargin;
+  d.range_lo = lim.commandMin();
+  d.range_hi = lim.commandMax();
+  d.branch = ref_.legs()[static_cast<std::size_t>(leg_)].branch;
+  d.V_prev = prev_.V;
+  d.delta_prev = prev_.delta;
+  d.rate_prev = prev_rate_;
+  d.start = in.pose;
+  d.chart_prev = prev_chart_;
+  d.weights = config_.weights;
+  d.speed_bound = 4.0 * lim.v_max;
+  d.pose_bound = kNoBound;
+  for (std::size_t i = 0; i < kWheels; ++i) {
+    const SteeringArc arc = steeringArc(in, i, 0, config_.dt);
+    const double inset = std::min(kArcInset, 0.25 * (arc.hi - arc.lo));
+    d.first_lo[i] = arc.lo + inset;
+    d.first_hi[i] = arc.hi - inset;
+  }
+}
+
+// Start point: the last plan shifted by one step (its last step repeated), or the previous
+// chart at rest; each step's chart plane is tangent at its start direction, its angles those
+// of the constrained algorithm for it (kept within the bounds), its pose propagated.
+void OptimizingTracker::warmStartHorizon(double* x) {
+  detail::HorizonState& H = *horizon_;
+  detail::HorizonData& d = H.data;
+  auto& plane = d.plane;
+  const int n = d.steps, V = detail::kHorizonVars;
+  for (int k = 0; k < n; ++k) {
+    Eigen::Vector3d c = prev_chart_;
+    double s = 0.0;
+    const double* src = H.plan.data() + V * std::min(k + 1, n - 1);
+    if (H.plan_valid) {
+      c = {src[0], src[1], src[2]};
+      s = src[3];
+    }
+    const double norm = c.norm();
+    if (!(norm > 1e-9)) c = prev_chart_.normalized(); else { s *= norm; c /= norm; }
+    plane[static_cast<std::size_t>(k)] = c;
+    double* xk = x + V * k;
+    xk[0] = c.x();
+    xk[1] = c.y();
+    xk[2] = c.z();
+    xk[3] = s;
+    for (int i = 0; i < kWheels; ++i) {
+      const auto ii = static_cast<std::size_t>(i);
+      const Eigen::Vector2d w = d.branch[ii] * detail::chartWheelVelocity(config_.geometry, i, c);
+      const double lo = k == 0 ? d.first_lo[ii] : d.range_lo;
+      const double hi = k == 0 ? d.first_hi[ii] : d.range_hi;
+      const double held = H.plan_valid ? src[7 + i] : prev_.delta[ii];
+      const double a = w.norm() > 1e-6 ? std::atan2(w.y(), w.x()) : held;
+      xk[7 + i] = std::clamp(a, lo, hi);
+    }
+  }
+  detail::propagatePoses(d, x);
+}
+
+}  // namespace fourws::tracking

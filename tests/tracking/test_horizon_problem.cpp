@@ -1,0 +1,301 @@
+// The receding-horizon program (horizon_problem.hpp): exact derivatives against central finite
+// differences, the banded sparsity pattern, and Ipopt and NLopt solving it feasibly.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <utility>
+#include <vector>
+
+#include "fourws/angles.hpp"
+#include "fourws/sim/random.hpp"
+#include "horizon_problem.hpp"
+#include "step_solver.hpp"
+
+using namespace fourws;
+using namespace fourws::tracking;
+using namespace fourws::tracking::detail;
+
+namespace {
+
+// A random but well-formed program of `steps` steps.
+HorizonData randomData(sim::Random& rng, int steps) {
+  const RobotGeometry g = RobotGeometry::paper();
+  auto u = [&](double lo, double hi) { return lo + (hi - lo) * rng.uniform(); };
+  HorizonData d;
+  d.resize(steps);
+  d.p = g.p();
+  for (int i = 0; i < kWheels; ++i) d.wheel[static_cast<std::size_t>(i)] = g.wheel(i);
+  d.v_max = 1.0;
+  d.mu_g = 0.6 * 9.81;
+  d.drive_accel = 1.5;
+  d.rate_max = 2.0;
+  d.accel_max = 20.0;
+  d.range_lo = -0.5 * kPi;
+  d.range_hi = 0.5 * kPi;
+  d.start = {u(-1, 1), u(-1, 1), u(-3, 3)};
+  d.chart_prev = Eigen::Vector3d(u(-1, 1), u(-1, 1), u(-1, 1)).normalized();
+  d.weights.steering = u(0.0, 1.0);
+  d.weights.terminal = u(1.0, 10.0);
+  for (std::size_t i = 0; i < kWheels; ++i) {
+    d.branch[i] = rng.uniform() < 0.5 ? -1.0 : 1.0;
+    d.V_prev[i] = u(-1, 1);
+    d.delta_prev[i] = u(-1.4, 1.4);
+    d.rate_prev[i] = u(-1, 1);
+    d.first_lo[i] = d.delta_prev[i] - 0.05;
+    d.first_hi[i] = d.delta_prev[i] + 0.05;
+  }
+  for (int k = 0; k < steps; ++k) {
+    const auto kk = static_cast<std::size_t>(k);
+    d.h[kk] = k == 0 ? 0.02 : 0.1;
+    d.plane[kk] = Eigen::Vector3d(u(-1, 1), u(-1, 1), u(-1, 1)).normalized();
+    StepTarget& t = d.target[kk];
+    t.x = u(-1, 1);
+    t.y = u(-1, 1);
+    t.yaw = u(-3, 3);
+    const double chi = u(-3, 3);
+    t.cos_chi = std::cos(chi);
+    t.sin_chi = std::sin(chi);
+    t.twist = {u(-1, 1), u(-1, 1), u(-1, 1)};
+    t.chart = {u(-1, 1), u(-1, 1), u(-1, 1)};
+  }
+  return d;
+}
+
+std::vector<double> randomPoint(sim::Random& rng, int n) {
+  std::vector<double> x(static_cast<std::size_t>(n));
+  for (auto& v : x) v = -1.0 + 2.0 * rng.uniform();
+  return x;
+}
+
+using Dense = std::vector<std::vector<double>>;
+
+Dense denseJacobian(const HorizonProblem& p, const std::vector<double>& x) {
+  const int m = p.constraints(), nnz = p.jacobianNonzeros();
+  std::vector<int> r(static_cast<std::size_t>(nnz)), c(r);
+  std::vector<double> v(static_cast<std::size_t>(nnz));
+  p.jacobianStructure(r.data(), c.data());
+  p.jacobianValues(x.data(), v.data());
+  Dense J(static_cast<std::size_t>(m), std::vector<double>(x.size(), 0.0));
+  for (int k = 0; k < nnz; ++k) {
+    const auto kk = static_cast<std::size_t>(k);
+    J[static_cast<std::size_t>(r[kk])][static_cast<std::size_t>(c[kk])] += v[kk];
+  }
+  return J;
+}
+
+// Gradient of the Lagrangian f_factor f + lambda . g, exact.
+std::vector<double> lagrangianGradient(const HorizonProblem& p, const std::vector<double>& x,
+                                       double f_factor, const std::vector<double>& lambda) {
+  std::vector<double> g(x.size());
+  p.gradient(x.data(), g.data());
+  for (auto& v : g) v *= f_factor;
+  const Dense J = denseJacobian(p, x);
+  for (std::size_t c = 0; c < J.size(); ++c)
+    for (std::size_t j = 0; j < x.size(); ++j) g[j] += lambda[c] * J[c][j];
+  return g;
+}
+
+double tolerance(double a, double b) { return 1e-5 * (1.0 + std::max(std::abs(a), std::abs(b))); }
+
+}  // namespace
+
+TEST(HorizonProblem, DerivativesMatchFiniteDifferences) {
+  sim::Random rng(21);
+  const double h = 1e-6;
+  for (int trial = 0; trial < 12; ++trial) {
+    const int N = 2 + trial % 4;
+    const HorizonData d = randomData(rng, N);
+    const HorizonProblem p(d);
+    const std::vector<double> x = randomPoint(rng, p.variables());
+    const int n = p.variables(), m = p.constraints();
+    std::vector<double> grad(static_cast<std::size_t>(n));
+    p.gradient(x.data(), grad.data());
+    const Dense J = denseJacobian(p, x);
+    std::vector<double> lambda = randomPoint(rng, m);
+    const double f_factor = 0.5 + rng.uniform();
+    const std::vector<double> lg = lagrangianGradient(p, x, f_factor, lambda);
+    // Dense Hessian of the Lagrangian from the sparse lower triangle.
+    const int hn = p.hessianNonzeros();
+    std::vector<int> hr(static_cast<std::size_t>(hn)), hc(hr);
+    std::vector<double> hv(static_cast<std::size_t>(hn));
+    p.hessianStructure(hr.data(), hc.data());
+    p.hessianValues(x.data(), f_factor, lambda.data(), hv.data());
+    Dense Hd(static_cast<std::size_t>(n), std::vector<double>(static_cast<std::size_t>(n), 0.0));
+    for (int k = 0; k < hn; ++k) {
+      const auto kk = static_cast<std::size_t>(k);
+      Hd[static_cast<std::size_t>(hr[kk])][static_cast<std::size_t>(hc[kk])] = hv[kk];
+      Hd[static_cast<std::size_t>(hc[kk])][static_cast<std::size_t>(hr[kk])] = hv[kk];
+    }
+    std::vector<double> gp(static_cast<std::size_t>(m)), gm(gp);
+    for (int j = 0; j < n; ++j) {
+      const auto jj = static_cast<std::size_t>(j);
+      std::vector<double> xp = x, xm = x;
+      xp[jj] += h;
+      xm[jj] -= h;
+      const double fd = (p.objective(xp.data()) - p.objective(xm.data())) / (2 * h);
+      EXPECT_NEAR(grad[jj], fd, tolerance(grad[jj], fd)) << "trial " << trial << " var " << j;
+      p.constraintValues(xp.data(), gp.data());
+      p.constraintValues(xm.data(), gm.data());
+      for (int c = 0; c < m; ++c) {
+        const auto cc = static_cast<std::size_t>(c);
+        const double fdj = (gp[cc] - gm[cc]) / (2 * h);
+        EXPECT_NEAR(J[cc][jj], fdj, tolerance(J[cc][jj], fdj))
+            << "trial " << trial << " row " << c << " (" << c % kHorizonRows << ") var " << j;
+      }
+      const std::vector<double> lp = lagrangianGradient(p, xp, f_factor, lambda);
+      const std::vector<double> lm = lagrangianGradient(p, xm, f_factor, lambda);
+      for (int i = 0; i < n; ++i) {
+        const auto ii = static_cast<std::size_t>(i);
+        const double fdh = (lp[ii] - lm[ii]) / (2 * h);
+        EXPECT_NEAR(Hd[ii][jj], fdh, 1e-4 * (1.0 + std::abs(fdh)))
+            << "trial " << trial << " H(" << i << ", " << j << ")";
+      }
+    }
+  }
+}
+
+TEST(HorizonProblem, SparsityIsBandedByStepAndLinearInTheSteps) {
+  sim::Random rng(5);
+  std::vector<int> jac, hess;
+  for (int N = 2; N <= 8; ++N) {
+    const HorizonData d = randomData(rng, N);
+    const HorizonProblem p(d);
+    const int nnz = p.jacobianNonzeros();
+    std::vector<int> r(static_cast<std::size_t>(nnz)), c(r);
+    p.jacobianStructure(r.data(), c.data());
+    std::set<std::pair<int, int>> seen;
+    for (int k = 0; k < nnz; ++k) {
+      const auto kk = static_cast<std::size_t>(k);
+      EXPECT_TRUE(seen.insert({r[kk], c[kk]}).second) << "duplicate Jacobian entry";
+      if (k > 0) EXPECT_LE(r[kk - 1], r[kk]) << "rows listed in order";
+      const int row_step = r[kk] / kHorizonRows, col_step = c[kk] / kHorizonVars;
+      EXPECT_LE(col_step, row_step);
+      EXPECT_GE(col_step, row_step - 2);  // the steering acceleration reaches two steps back
+    }
+    const int hn = p.hessianNonzeros();
+    std::vector<int> hr(static_cast<std::size_t>(hn)), hc(hr);
+    p.hessianStructure(hr.data(), hc.data());
+    std::set<std::pair<int, int>> hseen;
+    for (int k = 0; k < hn; ++k) {
+      const auto kk = static_cast<std::size_t>(k);
+      EXPECT_GE(hr[kk], hc[kk]) << "lower triangle";
+      EXPECT_TRUE(hseen.insert({hr[kk], hc[kk]}).second) << "duplicate Hessian entry";
+      EXPECT_LE(hr[kk] / kHorizonVars - hc[kk] / kHorizonVars, 1);
+    }
+    // Every structural zero is a zero: the dense Jacobian at a random point has no entry
+    // outside the pattern (the finite-difference test compares the values).
+    const std::vector<double> x = randomPoint(rng, p.variables());
+    std::vector<double> gp(static_cast<std::size_t>(p.constraints())), gm(gp);
+    for (int j = 0; j < p.variables(); ++j) {
+      std::vector<double> xp = x, xm = x;
+      xp[static_cast<std::size_t>(j)] += 1e-6;
+      xm[static_cast<std::size_t>(j)] -= 1e-6;
+      p.constraintValues(xp.data(), gp.data());
+      p.constraintValues(xm.data(), gm.data());
+      for (int cr = 0; cr < p.constraints(); ++cr)
+        if (std::abs(gp[static_cast<std::size_t>(cr)] - gm[static_cast<std::size_t>(cr)]) > 1e-12)
+          EXPECT_TRUE(seen.count({cr, j})) << "row " << cr << " depends on var " << j;
+    }
+    jac.push_back(nnz);
+    hess.push_back(hn);
+  }
+  // Both grow by the same count per step: linear in N.
+  for (std::size_t k = 2; k < jac.size(); ++k) {
+    EXPECT_EQ(jac[k] - jac[k - 1], jac[k - 1] - jac[k - 2]);
+    EXPECT_EQ(hess[k] - hess[k - 1], hess[k - 1] - hess[k - 2]);
+  }
+}
+
+namespace {
+
+// Driving straight ahead at 0.5 m/s on a reference that turns left: a well-posed program
+// whose steering must move within the rate and acceleration limits.
+HorizonData turningCase(int steps) {
+  const RobotGeometry g = RobotGeometry::paper();
+  HorizonData d;
+  d.resize(steps);
+  d.p = g.p();
+  for (int i = 0; i < kWheels; ++i) d.wheel[static_cast<std::size_t>(i)] = g.wheel(i);
+  d.v_max = 1.0;
+  d.mu_g = 0.6 * 9.81;
+  d.drive_accel = 1.5;
+  d.rate_max = 1.0;
+  d.accel_max = 5.0;
+  d.range_lo = -0.5 * kPi;
+  d.range_hi = 0.5 * kPi;
+  d.chart_prev = {1.0, 0.0, 0.0};
+  for (std::size_t i = 0; i < kWheels; ++i) {
+    d.branch[i] = 1.0;
+    d.V_prev[i] = 0.5;
+    d.first_lo[i] = -0.02;
+    d.first_hi[i] = 0.02;
+  }
+  double t = 0.0;
+  const double omega = 0.5, v = 0.5;
+  for (int k = 0; k < steps; ++k) {
+    const auto kk = static_cast<std::size_t>(k);
+    d.h[kk] = k == 0 ? 0.02 : 0.1;
+    t += d.h[kk];
+    d.plane[kk] = {1.0, 0.0, 0.0};
+    StepTarget& tg = d.target[kk];
+    const double a = omega * t;
+    tg.x = v / omega * std::sin(a);
+    tg.y = v / omega * (1.0 - std::cos(a));
+    tg.yaw = a;
+    tg.cos_chi = std::cos(a);
+    tg.sin_chi = std::sin(a);
+    tg.twist = {v, 0.0, omega * g.p()};
+    tg.chart = {1.0, 0.0, omega * g.p() / v};
+  }
+  return d;
+}
+
+std::vector<double> straightStart(const HorizonData& d) {
+  std::vector<double> x(static_cast<std::size_t>(kHorizonVars * d.steps), 0.0);
+  for (int k = 0; k < d.steps; ++k) {
+    x[static_cast<std::size_t>(kHorizonVars * k)] = 1.0;
+    x[static_cast<std::size_t>(kHorizonVars * k + 3)] = 0.5;
+  }
+  propagatePoses(d, x.data());
+  return x;
+}
+
+}  // namespace
+
+TEST(HorizonSolvers, IpoptAndNloptSolveFeasibly) {
+  SolverSettings s;
+  s.max_iterations = 200;
+  s.max_cpu_time = 10.0;
+  for (int N : {3, 10}) {
+    const HorizonData d = turningCase(N);
+    const HorizonProblem p(d);
+    auto ipopt = makeIpoptStepSolver(s);
+    auto nlopt = makeNloptStepSolver(s);
+    std::vector<double> xi = straightStart(d), xn = xi;
+    EXPECT_TRUE(ipopt->solve(p, xi.data()).converged) << N;
+    EXPECT_LE(p.maxViolation(xi.data()), 1e-7) << N;
+    nlopt->solve(p, xn.data());
+    EXPECT_LE(p.maxViolation(xn.data()), 1e-6) << N;
+    EXPECT_NEAR(p.objective(xi.data()), p.objective(xn.data()),
+                1e-3 * (1.0 + std::abs(p.objective(xi.data()))))
+        << N;
+    // The steering turns left, by no more than the rate allows.
+    const double d1 = xi[static_cast<std::size_t>(kHorizonVars * (N - 1) + 7)];
+    EXPECT_GT(d1, 0.05) << N;
+    EXPECT_LE(d1, 0.02 + d.rate_max * 0.1 * (N - 1) + 1e-6) << N;
+  }
+}
+
+TEST(HorizonProblem, FirstStepViolationSeesOnlyStepZero) {
+  const HorizonData d = turningCase(4);
+  const HorizonProblem p(d);
+  std::vector<double> x = straightStart(d);
+  EXPECT_LE(p.firstStepViolation(x.data()), 1e-12);
+  x[static_cast<std::size_t>(kHorizonVars * 3 + 7)] = 3.0;  // last step out of the range
+  EXPECT_LE(p.firstStepViolation(x.data()), 1e-12);
+  EXPECT_GT(p.maxViolation(x.data()), 1.0);
+  x[7] = 0.1;  // step 0 outside its arc (and off its wheel's line, beyond rate and accel)
+  EXPECT_GE(p.firstStepViolation(x.data()), 0.08);
+}
