@@ -12,8 +12,6 @@ namespace {
 
 constexpr double kInfBound = 1e19;  // Ipopt's "no bound"
 constexpr int V = kHorizonVars;
-constexpr int kDiag = V * (V + 1) / 2;  // a step's lower triangle
-constexpr int kBlock = kDiag + V * V;   // and the block of its rows with step k - 1's columns
 constexpr int kSlots = 8;
 constexpr int kTerms = 4;  // objective terms per step (see termValue)
 
@@ -207,15 +205,23 @@ double slotValue(const Slots& s, int j, const double* x) {
   return s.var[jj] >= 0 ? x[s.var[jj]] : s.val[jj];
 }
 
-template <bool H, class F>
-Jet<kSlots, H> jetOf(const Slots& s, const double* x, F f) {
-  std::array<Jet<kSlots, H>, kSlots> a{};
-  for (int j = 0; j < s.n; ++j) {
+template <int L, bool H, class F>
+Jet<L, H> jetOf(const Slots& s, const double* x, F f) {
+  std::array<Jet<L, H>, kSlots> a{};  // withJet: s.n <= L
+  for (int j = 0; j < s.n && j < L; ++j) {
     const double v = slotValue(s, j, x);
     a[static_cast<std::size_t>(j)] =
-        s.var[static_cast<std::size_t>(j)] >= 0 ? Jet<kSlots, H>::variable(v, j) : Jet<kSlots, H>(v);
+        s.var[static_cast<std::size_t>(j)] >= 0 ? Jet<L, H>::variable(v, j) : Jet<L, H>(v);
   }
   return f(a.data());
+}
+
+// sink(jet) with the jet of f over the slots: 4 or 8 of them (the cost of a jet grows with the
+// square of its size, and most rows read 4 values).
+template <bool H, class F, class Sink>
+void withJet(const Slots& s, const double* x, F f, Sink sink) {
+  if (s.n <= 4) sink(jetOf<4, H>(s, x, f));
+  else sink(jetOf<kSlots, H>(s, x, f));
 }
 
 template <class F>
@@ -225,11 +231,52 @@ double valueOf(const Slots& s, const double* x, F f) {
   return f(a.data());
 }
 
-// Position of the Hessian entry (i, j), i >= j, in hessianStructure's order.
+// The Hessian's pattern of one step (local variables li >= lj) and of step k's rows with step
+// k - 1's columns (li, lj): where a term or a row couples the two variables.
+//   within a step: (c, s) with (c, s) (speed, friction, drive, dynamics, twist), delta_i with
+//   c and itself (alignment, direction), the pose with itself (pose error; Theta also from the
+//   next step's dynamics);
+//   across steps: (c, s)_k with (c, s)_{k-1} (drive, chart change), (c, s)_k with
+//   Theta_{k-1} (dynamics), delta_k,i with delta_k-1,i (steering travel).
+bool isMotion(int l) { return l < kPose; }
+bool isPose(int l) { return l >= kPose && l < kDelta; }
+bool diagonalCoupled(int li, int lj) {
+  if (isMotion(li) && isMotion(lj)) return true;
+  if (isPose(li) && isPose(lj)) return true;
+  if (li >= kDelta) return lj == li || (lj < kS);
+  return false;
+}
+bool offCoupled(int li, int lj) {
+  if (isMotion(li)) return isMotion(lj) || lj == kPose + 2;
+  return li >= kDelta && lj == li;
+}
+
+// Offsets of the entries of a step's block in hessianStructure's order (-1: not in the
+// pattern): [0] within the step (li >= lj), [1] step k's rows with step k - 1's columns.
+struct HessianLayout {
+  std::array<std::array<std::array<int, V>, V>, 2> at{};
+  int diagonal = 0, off = 0;  // entries of each part
+  HessianLayout() {
+    for (auto& part : at)
+      for (auto& row : part) row.fill(-1);
+    for (int li = 0; li < V; ++li)
+      for (int lj = 0; lj <= li; ++lj)
+        if (diagonalCoupled(li, lj)) at[0][static_cast<std::size_t>(li)][static_cast<std::size_t>(lj)] = diagonal++;
+    for (int li = 0; li < V; ++li)
+      for (int lj = 0; lj < V; ++lj)
+        if (offCoupled(li, lj)) at[1][static_cast<std::size_t>(li)][static_cast<std::size_t>(lj)] = diagonal + off++;
+  }
+};
+const HessianLayout kLayout;
+
+// Position of the Hessian entry (i, j), i >= j, in hessianStructure's order (-1: outside the
+// pattern, a structural zero).
 int hessianIndex(int i, int j) {
-  const int ki = i / V, kj = j / V, li = i % V, lj = j % V;
-  const int base = ki == 0 ? 0 : kDiag + (ki - 1) * kBlock;
-  return ki == kj ? base + tri(li, lj) : base + kDiag + li * V + lj;
+  const int ki = i / V, kj = j / V;
+  const auto li = static_cast<std::size_t>(i % V), lj = static_cast<std::size_t>(j % V);
+  const int base = ki == 0 ? 0 : kLayout.diagonal + (ki - 1) * (kLayout.diagonal + kLayout.off);
+  const int at = ki == kj ? kLayout.at[0][li][lj] : kLayout.at[1][li][lj];
+  return at < 0 ? -1 : base + at;
 }
 
 // Adds factor * the Hessian of a jet over slots `s` to `values`.
@@ -243,7 +290,8 @@ void scatterHessian(const Slots& s, const J& jet, double factor, double* values)
       if (vb < 0) continue;
       const double hv = jet.h[static_cast<std::size_t>(tri(a, b))];
       if (hv == 0.0) continue;
-      values[hessianIndex(std::max(va, vb), std::min(va, vb))] += factor * hv;
+      const int at = hessianIndex(std::max(va, vb), std::min(va, vb));
+      if (at >= 0) values[at] += factor * hv;  // else a structural zero (checked in the tests)
     }
   }
 }
@@ -333,10 +381,12 @@ void HorizonProblem::gradient(const double* x, double* grad) const {
   for (int k = 0; k < d_.steps; ++k)
     for (int t = 0; t < kTerms; ++t) {
       termSlots(d_, k, t, s);
-      const auto j = jetOf<false>(s, x, [&](const auto* v) { return termValue(d_, k, t, v); });
-      for (int a = 0; a < s.n; ++a)
-        if (s.var[static_cast<std::size_t>(a)] >= 0)
-          grad[s.var[static_cast<std::size_t>(a)]] += j.g[static_cast<std::size_t>(a)];
+      withJet<false>(s, x, [&](const auto* v) { return termValue(d_, k, t, v); },
+                     [&](const auto& j) {
+                       for (int a = 0; a < s.n; ++a)
+                         if (s.var[static_cast<std::size_t>(a)] >= 0)
+                           grad[s.var[static_cast<std::size_t>(a)]] += j.g[static_cast<std::size_t>(a)];
+                     });
     }
 }
 
@@ -372,30 +422,33 @@ void HorizonProblem::jacobianValues(const double* x, double* values) const {
   int n = 0;
   for (int c = 0; c < constraints(); ++c) {
     rowSlots(d_, c, s);
-    const auto j = jetOf<false>(s, x, [&](const auto* v) { return rowValue(d_, c, v); });
-    for (int a = 0; a < s.n; ++a)
-      if (s.var[static_cast<std::size_t>(a)] >= 0) values[n++] = j.g[static_cast<std::size_t>(a)];
+    withJet<false>(s, x, [&](const auto* v) { return rowValue(d_, c, v); }, [&](const auto& j) {
+      for (int a = 0; a < s.n; ++a)
+        if (s.var[static_cast<std::size_t>(a)] >= 0) values[n++] = j.g[static_cast<std::size_t>(a)];
+    });
   }
 }
 
 int HorizonProblem::hessianNonzeros() const {
-  return d_.steps == 0 ? 0 : kDiag + (d_.steps - 1) * kBlock;
+  return d_.steps == 0 ? 0 : kLayout.diagonal + (d_.steps - 1) * (kLayout.diagonal + kLayout.off);
 }
 
 void HorizonProblem::hessianStructure(int* rows, int* cols) const {
   int n = 0;
   for (int k = 0; k < d_.steps; ++k) {
     for (int i = 0; i < V; ++i)
-      for (int j = 0; j <= i; ++j, ++n) {
-        rows[n] = V * k + i;
-        cols[n] = V * k + j;
-      }
+      for (int j = 0; j <= i; ++j)
+        if (diagonalCoupled(i, j)) {
+          rows[n] = V * k + i;
+          cols[n++] = V * k + j;
+        }
     if (k == 0) continue;
     for (int i = 0; i < V; ++i)
-      for (int j = 0; j < V; ++j, ++n) {
-        rows[n] = V * k + i;
-        cols[n] = V * (k - 1) + j;
-      }
+      for (int j = 0; j < V; ++j)
+        if (offCoupled(i, j)) {
+          rows[n] = V * k + i;
+          cols[n++] = V * (k - 1) + j;
+        }
   }
 }
 
@@ -407,15 +460,15 @@ void HorizonProblem::hessianValues(const double* x, double obj_factor, const dou
     for (int k = 0; k < d_.steps; ++k)
       for (int t = 0; t < kTerms; ++t) {
         termSlots(d_, k, t, s);
-        const auto j = jetOf<true>(s, x, [&](const auto* v) { return termValue(d_, k, t, v); });
-        scatterHessian(s, j, obj_factor, values);
+        withJet<true>(s, x, [&](const auto* v) { return termValue(d_, k, t, v); },
+                      [&](const auto& j) { scatterHessian(s, j, obj_factor, values); });
       }
   }
   for (int c = 0; c < constraints(); ++c) {
     if (linearRow(c) || lambda[c] == 0.0) continue;
     rowSlots(d_, c, s);
-    const auto j = jetOf<true>(s, x, [&](const auto* v) { return rowValue(d_, c, v); });
-    scatterHessian(s, j, lambda[c], values);
+    withJet<true>(s, x, [&](const auto* v) { return rowValue(d_, c, v); },
+                  [&](const auto& j) { scatterHessian(s, j, lambda[c], values); });
   }
 }
 

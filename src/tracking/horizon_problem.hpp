@@ -85,8 +85,8 @@ class HorizonProblem final : public Program {
   int jacobianNonzeros() const override;
   void jacobianStructure(int* rows, int* cols) const override;
   void jacobianValues(const double* x, double* values) const override;
-  /// Block tridiagonal: each step's lower triangle, and the block of step k's rows and step
-  /// k - 1's columns.
+  /// Block tridiagonal: the couplings within each step and between step k's and step k - 1's
+  /// variables (horizon_problem.cpp lists them); a fixed count per step.
   int hessianNonzeros() const override;
   void hessianStructure(int* rows, int* cols) const override;
   void hessianValues(const double* x, double obj_factor, const double* lambda,

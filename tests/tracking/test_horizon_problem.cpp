@@ -135,7 +135,10 @@ TEST(HorizonProblem, DerivativesMatchFiniteDifferences) {
       xp[jj] += h;
       xm[jj] -= h;
       const double fd = (p.objective(xp.data()) - p.objective(xm.data())) / (2 * h);
-      EXPECT_NEAR(grad[jj], fd, tolerance(grad[jj], fd)) << "trial " << trial << " var " << j;
+      // The objective reaches 1e5 (weights 4e4 on errors of order 1): round-off eps |f| / h.
+      const double roundoff = 1e-15 * std::abs(p.objective(x.data())) / h;
+      EXPECT_NEAR(grad[jj], fd, tolerance(grad[jj], fd) + roundoff)
+          << "trial " << trial << " var " << j;
       p.constraintValues(xp.data(), gp.data());
       p.constraintValues(xm.data(), gm.data());
       for (int c = 0; c < m; ++c) {
@@ -169,7 +172,9 @@ TEST(HorizonProblem, SparsityIsBandedByStepAndLinearInTheSteps) {
     for (int k = 0; k < nnz; ++k) {
       const auto kk = static_cast<std::size_t>(k);
       EXPECT_TRUE(seen.insert({r[kk], c[kk]}).second) << "duplicate Jacobian entry";
-      if (k > 0) EXPECT_LE(r[kk - 1], r[kk]) << "rows listed in order";
+      if (k > 0) {
+        EXPECT_LE(r[kk - 1], r[kk]) << "rows listed in order";
+      }
       const int row_step = r[kk] / kHorizonRows, col_step = c[kk] / kHorizonVars;
       EXPECT_LE(col_step, row_step);
       EXPECT_GE(col_step, row_step - 2);  // the steering acceleration reaches two steps back
@@ -195,8 +200,9 @@ TEST(HorizonProblem, SparsityIsBandedByStepAndLinearInTheSteps) {
       p.constraintValues(xp.data(), gp.data());
       p.constraintValues(xm.data(), gm.data());
       for (int cr = 0; cr < p.constraints(); ++cr)
-        if (std::abs(gp[static_cast<std::size_t>(cr)] - gm[static_cast<std::size_t>(cr)]) > 1e-12)
+        if (std::abs(gp[static_cast<std::size_t>(cr)] - gm[static_cast<std::size_t>(cr)]) > 1e-12) {
           EXPECT_TRUE(seen.count({cr, j})) << "row " << cr << " depends on var " << j;
+        }
     }
     jac.push_back(nnz);
     hess.push_back(hn);
