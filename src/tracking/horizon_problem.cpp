@@ -352,6 +352,12 @@ void HorizonProblem::constraintBounds(double* lower, double* upper) const {
       const double dv = d_.drive_accel * h;
       hi = std::max(0.5 * dv, dv - d_.drive_slack);
       lo = -hi;
+    } else if (k == 0) {
+      // Step 0's rate and acceleration are in its steering arcs (the variable bounds, as
+      // enforceLimits checks them): a second, parallel active constraint would make the
+      // program degenerate (measured: Ipopt then ran into its iteration limit on figure_eight).
+      lo = -kInfBound;
+      hi = kInfBound;
     } else if (m <= 27) {
       hi = d_.rate_max * h;
       lo = -hi;

@@ -23,7 +23,8 @@
 //           previous command)
 //   28..31  |(delta_k - delta_{k-1}) / h_k - (delta_{k-1} - delta_{k-2}) / h_{k-1}|
 //             <= accel_max (h_k + h_{k-1}) / 2              (steering acceleration; at k = 0
-//           against the previous command's rate, over h_0)
+//           against the previous command's rate, over h_0; at k = 0 both unbounded: the
+//           arcs of step 0 hold them)
 // Bounds: delta_i in the steering range; at k = 0 in the arc enforceLimits allows (rate,
 // lead, acceleration: command_limits.hpp), so that the first step is sent unclamped.
 // Objective: per step the pose error against the timed target (cross-track, along-track,

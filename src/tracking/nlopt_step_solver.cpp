@@ -54,10 +54,6 @@ class NloptStepSolver final : public StepSolver {
       if (!opt_ || opt_->get_dimension() != static_cast<unsigned>(n) || rows_eq_ != eq_.size() ||
           rows_ineq_ != ineq_.size()) {
         opt_ = std::make_unique<nlopt::opt>(nlopt::LD_SLSQP, static_cast<unsigned>(n));
-        std::vector<double> xl(static_cast<std::size_t>(n)), xu(static_cast<std::size_t>(n));
-        problem.variableBounds(xl.data(), xu.data());
-        opt_->set_lower_bounds(xl);
-        opt_->set_upper_bounds(xu);
         opt_->set_min_objective(&NloptStepSolver::objective, this);
         opt_->add_inequality_mconstraint(&NloptStepSolver::inequalities, this,
                                          std::vector<double>(ineq_.size(), 1e-9));
@@ -71,6 +67,12 @@ class NloptStepSolver final : public StepSolver {
         rows_ineq_ = ineq_.size();
       }
       nlopt::opt& opt = *opt_;
+      // Every solve: the receding horizon's first-step steering arcs move.
+      xl_.resize(static_cast<std::size_t>(n));
+      xu_.resize(static_cast<std::size_t>(n));
+      problem.variableBounds(xl_.data(), xu_.data());
+      opt.set_lower_bounds(xl_);
+      opt.set_upper_bounds(xu_);
       xv_.assign(x, x + n);  // keeps its capacity: no allocation after the first step
       double f = 0.0;
       const nlopt::result r = opt.optimize(xv_, f);
@@ -173,6 +175,7 @@ class NloptStepSolver final : public StepSolver {
   int nnz_ = 0;
   std::vector<Row> eq_, ineq_;
   std::vector<double> xv_;  // the variables handed to nlopt
+  std::vector<double> xl_, xu_;  // their bounds
   int evaluations_ = 0;
   std::unique_ptr<nlopt::opt> opt_;
   std::size_t rows_eq_ = 0, rows_ineq_ = 0;

@@ -259,7 +259,9 @@ void StepProblem::gradient(const double* x, double* grad) const {
     case 1: objectiveGradientN<4>(d_, x, grad); break;
     case 2: objectiveGradientN<8>(d_, x, grad); break;
     case 3: objectiveGradientN<12>(d_, x, grad); break;
-    default: objectiveGradientN<16>(d_, x, grad); break;
+    case 4: objectiveGradientN<16>(d_, x, grad); break;
+    case 5: objectiveGradientN<20>(d_, x, grad); break;
+    default: objectiveGradientN<24>(d_, x, grad); break;
   }
 }
 
@@ -348,7 +350,9 @@ void StepProblem::hessianValues(const double* x, double obj_factor, const double
       case 1: objectiveHessianN<4>(d_, x, obj_factor, lower.data()); break;
       case 2: objectiveHessianN<8>(d_, x, obj_factor, lower.data()); break;
       case 3: objectiveHessianN<12>(d_, x, obj_factor, lower.data()); break;
-      default: objectiveHessianN<16>(d_, x, obj_factor, lower.data()); break;
+      case 4: objectiveHessianN<16>(d_, x, obj_factor, lower.data()); break;
+      case 5: objectiveHessianN<20>(d_, x, obj_factor, lower.data()); break;
+      default: objectiveHessianN<24>(d_, x, obj_factor, lower.data()); break;
     }
   }
   int deps[8];

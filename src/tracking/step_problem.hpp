@@ -41,7 +41,7 @@
 
 namespace fourws::tracking::detail {
 
-inline constexpr int kMaxHorizon = 4;
+inline constexpr int kMaxHorizon = 6;
 inline constexpr int kVarsPerStep = 4;
 inline constexpr int kConstraintsPerStep = 21;
 inline constexpr int kMaxVars = kMaxHorizon * kVarsPerStep;

@@ -19,8 +19,8 @@ void TrackerWeights::validate() const {
 }
 
 void SolverSettings::validate() const {
-  if (horizon < 1 || horizon > 4)
-    detail::invalid("solver.horizon", static_cast<double>(horizon), "an integer in [1, 4]");
+  if (horizon < 1 || horizon > 6)
+    detail::invalid("solver.horizon", static_cast<double>(horizon), "an integer in [1, 6]");
   detail::requireFinitePositive("solver.horizon_step", horizon_step);
   if (horizon_steps != 0 && (horizon_steps < 2 || horizon_steps > 100))
     detail::invalid("solver.horizon_steps", static_cast<double>(horizon_steps),

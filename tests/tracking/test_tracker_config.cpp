@@ -34,7 +34,12 @@ TEST(TrackerConfig, BadFieldsAreNamed) {
       {"weights.cross_track", [](TrackerConfig& c) {
          c.weights.cross_track = c.weights.along_track = c.weights.heading = 0.0;
        }},
-      {"solver.horizon", [](TrackerConfig& c) { c.solver.horizon = 5; }},
+      {"solver.horizon", [](TrackerConfig& c) { c.solver.horizon = 7; }},
+      {"solver.horizon_steps", [](TrackerConfig& c) { c.solver.horizon_steps = 1; }},
+      {"solver.horizon_steps", [](TrackerConfig& c) { c.solver.horizon_steps = 101; }},
+      {"solver.horizon_dt", [](TrackerConfig& c) { c.solver.horizon_dt = 0.0; }},
+      {"weights.steering", [](TrackerConfig& c) { c.weights.steering = -1.0; }},
+      {"weights.terminal", [](TrackerConfig& c) { c.weights.terminal = NAN; }},
       {"solver.horizon", [](TrackerConfig& c) { c.solver.horizon = 0; }},
       {"solver.max_iterations", [](TrackerConfig& c) { c.solver.max_iterations = 0; }},
       {"solver.max_cpu_time", [](TrackerConfig& c) { c.solver.max_cpu_time = 0.0; }},

@@ -42,7 +42,7 @@ enum class IcrChart {
 
 /// Settings of the per-step nonlinear program.
 struct SolverSettings {
-  /// The short program's steps (1..4, used when horizon_steps is 0): the first lasts one
+  /// The short program's steps (1..6, used when horizon_steps is 0): the first lasts one
   /// control period, the others horizon_step each.
   int horizon = 2;
   double horizon_step = 0.1;   ///< s, > 0
