@@ -102,7 +102,7 @@ nlohmann::json runCase(const eval::SuitePath& p, const Case& c,
                        tracking::TrackerConfig config, const sim::ActuatorModel& act,
                        std::uint64_t seed) {
   const tracking::TrackerKind kind = c.tracker;
-  if (c.horizon >= 0) config.solver.horizon_steps = c.horizon;
+  if (c.horizon >= 0) config.solver.horizon_steps = config.solver.nlopt_horizon_steps = c.horizon;
   const auto ref = tracking::ReferenceTrajectory::fromPath(p.poses, config);
   auto tracker = tracking::makeTracker(kind, config, ref);
   eval::RunOptions opt;
@@ -112,8 +112,10 @@ nlohmann::json runCase(const eval::SuitePath& p, const Case& c,
   nlohmann::json j = metricsJson(run.metrics);
   j["path"] = p.name;
   j["tracker"] = c.label;
-  j["horizon_steps"] = tracking::horizonSteps(config);
-  j["horizon_s"] = tracking::horizonSeconds(config);
+  const auto solver =
+      kind == tracking::TrackerKind::Nlopt ? tracking::SolverKind::Nlopt : tracking::SolverKind::Ipopt;
+  j["horizon_steps"] = tracking::horizonSteps(config, solver);
+  j["horizon_s"] = tracking::horizonSeconds(config, solver);
   return j;
 }
 
@@ -374,6 +376,8 @@ int runBench(const BenchArgs& a) {
     j["config"]["horizon"] = config.solver.horizon;
     j["config"]["horizon_steps"] = tracking::horizonSteps(config);
     j["config"]["horizon_s"] = tracking::horizonSeconds(config);
+    j["config"]["nlopt_horizon_steps"] =
+        tracking::horizonSteps(config, tracking::SolverKind::Nlopt);
     j["cases"] = got;
     j["goals"] = goals;
     std::cout << j.dump(2) << "\n";

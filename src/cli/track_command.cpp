@@ -165,8 +165,9 @@ int runTrack(const TrackArgs& a) {
   summary["robot_file"] = a.robot.empty() ? std::string("(paper robot, built in)") : a.robot;
   summary["seed"] = a.seed;
   summary["path_length"] = ref->length();
-  summary["horizon_steps"] = tracking::horizonSteps(config);
-  summary["horizon_s"] = tracking::horizonSeconds(config);
+  const auto solver = a.tracker == "nlopt" ? tracking::SolverKind::Nlopt : tracking::SolverKind::Ipopt;
+  summary["horizon_steps"] = tracking::horizonSteps(config, solver);
+  summary["horizon_s"] = tracking::horizonSeconds(config, solver);
   summary["metrics"] = metricsJson(run.metrics);
   try {
     writeRunFolder(dir, run, summary);

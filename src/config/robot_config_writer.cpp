@@ -74,6 +74,7 @@ std::string robotConfigToYaml(const RobotConfig& c) {
     << "    horizon_step: " << num(t.solver.horizon_step) << "\n"
     << "    horizon_steps: " << t.solver.horizon_steps << "\n"
     << "    horizon_dt: " << num(t.solver.horizon_dt) << "\n"
+    << "    nlopt_horizon_steps: " << t.solver.nlopt_horizon_steps << "\n"
     << "    max_iterations: " << t.solver.max_iterations << "\n"
     << "    max_cpu_time: " << num(t.solver.max_cpu_time) << "\n"
     << "  flip_hysteresis: " << num(t.flip_hysteresis) << "\n"

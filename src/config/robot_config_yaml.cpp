@@ -206,6 +206,7 @@ void readTracker(YamlSource& src, Reader& top, RobotConfig& c) {
     t.solver.horizon_step = rs.number("horizon_step", "s", t.solver.horizon_step);
     t.solver.horizon_steps = rs.integer("horizon_steps", t.solver.horizon_steps);
     t.solver.horizon_dt = rs.number("horizon_dt", "s", t.solver.horizon_dt);
+    t.solver.nlopt_horizon_steps = rs.integer("nlopt_horizon_steps", t.solver.nlopt_horizon_steps);
     t.solver.max_iterations = rs.integer("max_iterations", t.solver.max_iterations);
     t.solver.max_cpu_time = rs.number("max_cpu_time", "s", t.solver.max_cpu_time);
     s->finish();

@@ -124,6 +124,7 @@ OptimizingTracker::OptimizingTracker(SolverKind solver, const TrackerConfig& con
     : kind_(solver), config_(config), ref_(reference) {
   config_.validate();
   detail::checkSameGeometry(config_, ref_);
+  if (solver == SolverKind::Nlopt) config_.solver.horizon_steps = config_.solver.nlopt_horizon_steps;
   solver_ = solver == SolverKind::Ipopt ? detail::makeIpoptStepSolver(config_.solver)
                                         : detail::makeNloptStepSolver(config_.solver);
   plan_ = std::make_unique<detail::StepPlan>();
@@ -233,9 +234,13 @@ TrackerStatus OptimizingTracker::resteer(const TrackerInput& in, double tau, Tra
   for (double v : prev_.V) moving = moving || v != 0.0;
   bool aligned = !moving;
   const double tol = config_.align_tolerance;
+  // The commands must have stopped turning too: a wheel still turning at the handover must go
+  // on turning (the steering acceleration limit), past angles no ICR gives all four wheels
+  // (measured on point_turn_go: the receding horizon's first program was infeasible).
+  const double still = lim.steer_accel_max * config_.dt;
   for (std::size_t k = 0; k < kWheels; ++k)
     aligned = aligned && std::abs(prev_.delta[k] - target[k]) <= 1e-9 &&
-              std::abs(in.delta[k] - target[k]) <= tol;
+              std::abs(in.delta[k] - target[k]) <= tol && std::abs(prev_rate_[k]) <= still;
   if (tau >= leg.t_begin) {
     const double held = clock_.hold(in.t);  // the reference waits for the wheels
     if (aligned) {

@@ -25,6 +25,9 @@ void SolverSettings::validate() const {
   if (horizon_steps != 0 && (horizon_steps < 2 || horizon_steps > 100))
     detail::invalid("solver.horizon_steps", static_cast<double>(horizon_steps),
                     "0 (off) or an integer in [2, 100]");
+  if (nlopt_horizon_steps != 0 && (nlopt_horizon_steps < 2 || nlopt_horizon_steps > 100))
+    detail::invalid("solver.nlopt_horizon_steps", static_cast<double>(nlopt_horizon_steps),
+                    "0 (off) or an integer in [2, 100]");
   detail::requireFinitePositive("solver.horizon_dt", horizon_dt);
   if (max_iterations < 1)
     detail::invalid("solver.max_iterations", static_cast<double>(max_iterations), ">= 1");
@@ -35,13 +38,20 @@ void SolverSettings::validate() const {
     detail::invalid("solver.radius_max", radius_max, "> solver.radius_min");
 }
 
-int horizonSteps(const TrackerConfig& c) {
-  return c.solver.horizon_steps > 0 ? c.solver.horizon_steps : c.solver.horizon;
+namespace {
+int recedingSteps(const TrackerConfig& c, SolverKind s) {
+  return s == SolverKind::Nlopt ? c.solver.nlopt_horizon_steps : c.solver.horizon_steps;
+}
+}  // namespace
+
+int horizonSteps(const TrackerConfig& c, SolverKind s) {
+  const int n = recedingSteps(c, s);
+  return n > 0 ? n : c.solver.horizon;
 }
 
-double horizonSeconds(const TrackerConfig& c) {
-  const double later = c.solver.horizon_steps > 0 ? c.solver.horizon_dt : c.solver.horizon_step;
-  return c.dt + (horizonSteps(c) - 1) * later;
+double horizonSeconds(const TrackerConfig& c, SolverKind s) {
+  const double later = recedingSteps(c, s) > 0 ? c.solver.horizon_dt : c.solver.horizon_step;
+  return c.dt + (horizonSteps(c, s) - 1) * later;
 }
 
 void TrackerConfig::validate() const {

@@ -4,6 +4,7 @@ add_executable(fourws_tracking_tests
   test_reference_trajectory.cpp
   test_step_problem.cpp
   test_horizon_problem.cpp
+  test_horizon_tracking.cpp
   test_command_limits.cpp
   test_trackers.cpp
   test_tracker_api.cpp

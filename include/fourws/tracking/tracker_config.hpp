@@ -50,6 +50,9 @@ struct SolverSettings {
   /// else its steps (2..100): one control period, then horizon_dt each.
   int horizon_steps = 0;
   double horizon_dt = 0.1;  ///< s, > 0
+  /// The same for the NLopt tracker (0: its short program). SLSQP works on dense matrices, so
+  /// its step time grows steeply with the steps (docs/metrics.md has the measurements).
+  int nlopt_horizon_steps = 0;
   int max_iterations = 25;  ///< >= 1 (Ipopt iterations / NLopt evaluations / 4)
   /// s, > 0, per step. A step that hits it falls back; since CPU time depends on the machine,
   /// a run is deterministic per seed only when no step hits this limit.
@@ -64,9 +67,9 @@ struct SolverSettings {
 };
 
 struct TrackerConfig;
-/// Seconds the tracker's program looks ahead, and its steps (either program).
-double horizonSeconds(const TrackerConfig& config);
-int horizonSteps(const TrackerConfig& config);
+/// Seconds the program of the `solver` tracker looks ahead, and its steps (either program).
+double horizonSeconds(const TrackerConfig& config, SolverKind solver = SolverKind::Ipopt);
+int horizonSteps(const TrackerConfig& config, SolverKind solver = SolverKind::Ipopt);
 
 /// Everything a tracker needs besides the reference.
 struct TrackerConfig {

@@ -1,0 +1,74 @@
+// Closed loop of the receding-horizon trackers (solver.horizon_steps > 0) on the analytic suite
+// with the default (noisy, lagging) actuators, as `fourws bench track` runs it: no fallback,
+// no command breaking a limit by the independent audit (steering acceleration included), every
+// path finished, and the short program still reachable by configuration.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "fourws/eval/closed_loop.hpp"
+#include "fourws/eval/suite_paths.hpp"
+#include "fourws/tracking/tracker.hpp"
+
+using namespace fourws;
+using namespace fourws::tracking;
+using namespace fourws::eval;
+
+namespace {
+
+// No CPU-time cap: a step that hits it falls back, and the zero-fallback claim is about the
+// program, not about how loaded the machine running the test is (bench track measures that).
+TrackerConfig horizonConfig(int steps) {
+  TrackerConfig c;
+  c.solver.horizon_steps = steps;
+  c.solver.max_cpu_time = 60.0;
+  return c;
+}
+
+TrackingRun runSuitePath(TrackerKind kind, const std::string& name, const TrackerConfig& c) {
+  for (const auto& sp : analyticSuite(1, 3)) {
+    if (sp.name != name) continue;
+    const auto ref = ReferenceTrajectory::fromPath(sp.poses, c);
+    auto tracker = makeTracker(kind, c, ref);
+    RunOptions o;
+    o.seed = 1;
+    return runTracking(*tracker, ref, c, o);
+  }
+  ADD_FAILURE() << "no suite path " << name;
+  return {};
+}
+
+}  // namespace
+
+class HorizonSuite : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(HorizonSuite, IpoptTracksWithoutFallbacksOrViolations) {
+  const TrackingRun r = runSuitePath(TrackerKind::Ipopt, GetParam(), horizonConfig(10));
+  const RunMetrics& m = r.metrics;
+  EXPECT_TRUE(m.finished);
+  EXPECT_EQ(m.fallbacks, 0);
+  EXPECT_EQ(m.limit_violations, 0);
+  EXPECT_EQ(m.audit.violations(LimitKind::SteerAccel), 0);
+  EXPECT_LT(m.max_cross_track, 0.02);
+}
+
+INSTANTIATE_TEST_SUITE_P(Tracking, HorizonSuite,
+                         ::testing::Values("straight", "circle_1m", "figure_eight",
+                                           "crab_lane_change", "corner_90", "u_turn",
+                                           "point_turn_go", "spiral", "s_curve_heading",
+                                           "random_0", "random_1", "random_2"),
+                         [](const auto& info) { return info.param; });
+
+TEST(HorizonTracking, ShortProgramStaysReachable) {
+  TrackerConfig c = horizonConfig(0);
+  EXPECT_EQ(horizonSteps(c), 2);
+  EXPECT_NEAR(horizonSeconds(c), 0.12, 1e-12);
+  c.solver.horizon_steps = 10;
+  EXPECT_EQ(horizonSteps(c), 10);
+  EXPECT_NEAR(horizonSeconds(c), 0.02 + 9 * 0.1, 1e-12);
+  // Both programs drive a corner to its end.
+  for (int steps : {0, 10}) {
+    const TrackingRun r = runSuitePath(TrackerKind::Ipopt, "corner_90", horizonConfig(steps));
+    EXPECT_TRUE(r.metrics.finished) << steps;
+  }
+}
