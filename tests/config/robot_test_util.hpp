@@ -52,8 +52,13 @@ inline void expectSameRobot(const RobotConfig& a, const RobotConfig& b) {
   EXPECT_EQ(s.weights.twist, t.weights.twist);
   EXPECT_EQ(s.weights.icr, t.weights.icr);
   EXPECT_EQ(s.weights.icr_change, t.weights.icr_change);
+  EXPECT_EQ(s.weights.steering, t.weights.steering);
+  EXPECT_EQ(s.weights.terminal, t.weights.terminal);
   EXPECT_EQ(s.solver.horizon, t.solver.horizon);
   EXPECT_EQ(s.solver.horizon_step, t.solver.horizon_step);
+  EXPECT_EQ(s.solver.horizon_steps, t.solver.horizon_steps);
+  EXPECT_EQ(s.solver.nlopt_horizon_steps, t.solver.nlopt_horizon_steps);
+  EXPECT_EQ(s.solver.horizon_dt, t.solver.horizon_dt);
   EXPECT_EQ(s.solver.max_iterations, t.solver.max_iterations);
   EXPECT_EQ(s.solver.max_cpu_time, t.solver.max_cpu_time);
   EXPECT_EQ(s.flip_hysteresis, t.flip_hysteresis);

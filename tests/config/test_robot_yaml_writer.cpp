@@ -83,8 +83,13 @@ TEST(RobotYamlWriter, RandomValidRobotsRoundTrip) {
     t.weights.twist = uni(0.0, 1e3);
     t.weights.icr = uni(0.0, 1e2);
     t.weights.icr_change = uni(0.0, 1e3);
-    t.solver.horizon = 1 + static_cast<int>(rng() % 4);
+    t.weights.steering = uni(0.0, 10.0);
+    t.weights.terminal = uni(0.0, 10.0);
+    t.solver.horizon = 1 + static_cast<int>(rng() % 6);
     t.solver.horizon_step = uni(1e-3, 1.0);
+    t.solver.horizon_steps = rng() % 2 == 0 ? 0 : 2 + static_cast<int>(rng() % 99);
+    t.solver.nlopt_horizon_steps = rng() % 2 == 0 ? 0 : 2 + static_cast<int>(rng() % 99);
+    t.solver.horizon_dt = uni(1e-3, 1.0);
     t.solver.max_iterations = 1 + static_cast<int>(rng() % 1000);
     t.solver.max_cpu_time = uni(1e-4, 1.0);
     t.flip_hysteresis = uni(0.0, 0.3);

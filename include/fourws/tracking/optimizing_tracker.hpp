@@ -20,6 +20,15 @@
 /// correction the short horizon asks for can always be stopped in time, so large errors are
 /// recovered without overshoot or a limit cycle of the rate-limited steering.
 ///
+/// Receding horizon (SolverSettings::horizon_steps, nlopt_horizon_steps > 0): instead of the
+/// short program, N steps (one control period, then horizon_dt each) with each step's chart
+/// point, speed, pose and the constrained algorithm's four steering angles as variables;
+/// constraints step to step: the steering range, rate and acceleration between consecutive
+/// steps (step 0 within the arcs enforceLimits allows), |V_i| <= v_max, |V_i| <= sqrt(mu g
+/// r_i), the drive acceleration; objective: the pose error along the horizon (a terminal
+/// factor on the last), speed, the ICR's distance and change, the steering travel. The first
+/// step is sent, the rest, shifted, is the next warm start (and the first fallback).
+///
 /// Flips are decided for the whole robot by the reference (ReferenceLeg): at a leg boundary the
 /// robot is braked to a stop, every wheel turns to the next leg's angles, and the tracker's
 /// reference clock waits until they are there. Singular wheels hold their angle
