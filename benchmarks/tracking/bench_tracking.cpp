@@ -5,7 +5,9 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <array>
+#include <vector>
 #include <cmath>
 #include <memory>
 
@@ -21,8 +23,8 @@ namespace {
 
 // One tracker on one suite path in the default simulator; each iteration times one step()
 // (restarting the run when it ends).
-void trackerStep(benchmark::State& state, TrackerKind kind, const char* path) {
-  const TrackerConfig config;
+void trackerStep(benchmark::State& state, TrackerKind kind, const char* path,
+                 const TrackerConfig& config = TrackerConfig{}) {
   std::vector<Pose2> poses;
   for (const auto& sp : analyticSuite(1, 1))
     if (sp.name == path) poses = sp.poses;
@@ -38,7 +40,8 @@ void trackerStep(benchmark::State& state, TrackerKind kind, const char* path) {
   };
   restart();
   TrackerOutput out;
-  long iterations = 0, steps = 0;
+  long iterations = 0, steps = 0, fallbacks = 0;
+  std::vector<double> seconds;
   for (auto _ : state) {
     state.PauseTiming();
     const TrackerInput in =
@@ -48,6 +51,8 @@ void trackerStep(benchmark::State& state, TrackerKind kind, const char* path) {
     state.PauseTiming();
     iterations += out.iterations;
     ++steps;
+    if (out.solver_ran) seconds.push_back(out.step_seconds);
+    fallbacks += r == TrackerStatus::FallbackShifted || r == TrackerStatus::FallbackGeometric;
     simulator->step(out.commands, config.dt);
     ++k;
     if (r == TrackerStatus::Finished) restart();
@@ -55,7 +60,34 @@ void trackerStep(benchmark::State& state, TrackerKind kind, const char* path) {
   }
   state.counters["iterations_per_step"] =
       static_cast<double>(iterations) / static_cast<double>(std::max(1L, steps));
+  std::sort(seconds.begin(), seconds.end());
+  auto pct = [&](double q) {
+    return seconds.empty() ? 0.0 : seconds[static_cast<std::size_t>(q * static_cast<double>(seconds.size() - 1))];
+  };
+  state.counters["solver_steps"] = static_cast<double>(seconds.size());
+  state.counters["p50_us"] = pct(0.5) * 1e6;
+  state.counters["p99_us"] = pct(0.99) * 1e6;
+  state.counters["fallbacks"] = static_cast<double>(fallbacks);
 }
+
+// The receding horizon against its steps N (uncapped CPU time: the solve as it is), on the
+// circle from its start: `fourws-bench-tracking --benchmark_filter=Horizon`.
+TrackerConfig horizonConfig(int steps) {
+  TrackerConfig c;
+  c.solver.horizon_steps = c.solver.nlopt_horizon_steps = steps;
+  c.solver.max_cpu_time = 30.0;
+  return c;
+}
+void BM_IpoptHorizonStep(benchmark::State& s) {
+  trackerStep(s, TrackerKind::Ipopt, "circle_1m", horizonConfig(static_cast<int>(s.range(0))));
+}
+void BM_NloptHorizonStep(benchmark::State& s) {
+  trackerStep(s, TrackerKind::Nlopt, "circle_1m", horizonConfig(static_cast<int>(s.range(0))));
+}
+BENCHMARK(BM_IpoptHorizonStep)->Arg(5)->Arg(10)->Arg(25)->Arg(50)->Iterations(300)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_NloptHorizonStep)->Arg(5)->Arg(10)->Iterations(300)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_NloptHorizonStep)->Arg(25)->Arg(50)->Iterations(40)->Unit(benchmark::kMicrosecond);
 
 void BM_IpoptStep_Circle(benchmark::State& s) { trackerStep(s, TrackerKind::Ipopt, "circle_1m"); }
 void BM_NloptStep_Circle(benchmark::State& s) { trackerStep(s, TrackerKind::Nlopt, "circle_1m"); }

@@ -37,8 +37,11 @@ TrackerStatus OptimizingTracker::trackHorizon(const TrackerInput& in, double tau
   const detail::StepSolveOutcome res = solver_->solve(problem, H.x.data());
   out.iterations = res.iterations;
   TrackerStatus result = TrackerStatus::Working;
-  if (res.converged && problem.maxViolation(H.x.data()) <= kFeasible) {
-    solver_->shiftWarmStart(detail::kHorizonVars, detail::kHorizonRows);
+  // (The solver's multipliers stay where they are: each step of the next warm start is close
+  // to the same step of this plan.)
+  const bool solved = res.converged && problem.maxViolation(H.x.data()) <= kFeasible;
+  if (solved) {
+    // the first step of the solution is sent
   } else if (H.plan_valid && problem.firstStepViolation(H.start.data()) <= kFeasible) {
     std::copy(H.start.begin(), H.start.end(), H.x.begin());
     ++stats_.fallbacks_shifted;
@@ -88,21 +91,28 @@ void OptimizingTracker::setUpHorizon(const TrackerInput& in) {
   }
 }
 
-// Start point: the last plan shifted by one step (its last step repeated), or the previous
-// chart at rest; each step's chart plane is tangent at its start direction, its angles those
-// of the constrained algorithm for it (kept within the bounds), its pose propagated.
+// Start point: the last plan one control period on, or the previous chart at rest. One
+// period on, every step ends dt later than the plan's step k did, a share f = dt / horizon_dt
+// of the way to the end of its step k + 1: its motion (and so its angles) is (1 - f) times
+// that of step k plus f times that of step k + 1 (the last step repeated). (Shifting by a
+// whole step started every solve a step late and out of the first step's steering arcs.)
+// Each step's chart plane is tangent at its start direction, its angles are those of the
+// constrained algorithm for it (kept within the bounds), its pose is propagated.
 void OptimizingTracker::warmStartHorizon(double* x) {
   detail::HorizonState& H = *horizon_;
   detail::HorizonData& d = H.data;
   auto& plane = d.plane;
   const int n = d.steps, V = detail::kHorizonVars;
+  const double f = std::clamp(config_.dt / config_.solver.horizon_dt, 0.0, 1.0);
   for (int k = 0; k < n; ++k) {
     Eigen::Vector3d c = prev_chart_;
     double s = 0.0;
-    const double* src = H.plan.data() + V * std::min(k + 1, n - 1);
+    const double* src = H.plan.data() + V * k;
     if (H.plan_valid) {
-      c = {src[0], src[1], src[2]};
-      s = src[3];
+      const double* next = H.plan.data() + V * std::min(k + 1, n - 1);
+      c = (1.0 - f) * Eigen::Vector3d(src[0], src[1], src[2]) +
+          f * Eigen::Vector3d(next[0], next[1], next[2]);
+      s = (1.0 - f) * src[3] + f * next[3];
     }
     const double norm = c.norm();
     if (!(norm > 1e-9)) c = prev_chart_.normalized(); else { s *= norm; c /= norm; }

@@ -88,13 +88,6 @@ class StepTnlp : public Ipopt::TNLP {
   }
 };
 
-// v[j] = v[j + by] (the last `by` entries kept).
-void shiftFront(std::vector<double>& v, int by) {
-  const auto b = static_cast<std::size_t>(by);
-  if (b == 0 || b >= v.size()) return;
-  std::copy(v.begin() + static_cast<std::ptrdiff_t>(b), v.end(), v.begin());
-}
-
 class IpoptStepSolver final : public StepSolver {
  public:
   explicit IpoptStepSolver(const SolverSettings& s) {
@@ -128,6 +121,16 @@ class IpoptStepSolver final : public StepSolver {
     opt->SetNumericValue("warm_start_bound_push", 1e-6);
     opt->SetNumericValue("warm_start_mult_bound_push", 1e-6);
     opt->SetNumericValue("warm_start_slack_bound_push", 1e-6);
+    if (s.horizon_steps > 0) {
+      // The receding horizon, re-solved every control period from the last plan: an iterate
+      // within the feasibility the tracker checks (1e-7) and the coarser acceptable level is
+      // taken. Measured (s_curve_heading, point_turn_go, N = 11): 6.1 -> 3.6 and 3.3 -> 2.2
+      // iterations a step, the same errors and steering travel to 0.01 mm and 0.01 rad.
+      opt->SetNumericValue("constr_viol_tol", 1e-7);
+      opt->SetNumericValue("acceptable_constr_viol_tol", 1e-7);
+      opt->SetNumericValue("acceptable_tol", 1e-3);
+      opt->SetNumericValue("acceptable_compl_inf_tol", 1e-5);
+    }
     ok_ = app_->Initialize("") == Ipopt::Solve_Succeeded;  // "": never read ./ipopt.opt
     tnlp_ = new StepTnlp();
   }
@@ -175,12 +178,6 @@ class IpoptStepSolver final : public StepSolver {
 
   void forgetWarmStart() override { tnlp_->warm = false; }
 
-  void shiftWarmStart(int vars, int rows) override {
-    StepTnlp& t = *tnlp_;
-    shiftFront(t.z_l, vars);
-    shiftFront(t.z_u, vars);
-    shiftFront(t.lambda, rows);
-  }
 
  private:
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;

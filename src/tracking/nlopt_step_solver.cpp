@@ -89,7 +89,6 @@ class NloptStepSolver final : public StepSolver {
   }
 
   void forgetWarmStart() override {}
-  void shiftWarmStart(int, int) override {}  // SLSQP keeps no multipliers between solves
 
  private:
   // Grows the buffers (never shrinks them: no allocation once the largest program was seen).

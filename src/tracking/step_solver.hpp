@@ -24,9 +24,6 @@ class StepSolver {
   virtual StepSolveOutcome solve(const Program& problem, double* x) = 0;
   /// Forgets the multipliers of the last solve (the next solve starts cold).
   virtual void forgetWarmStart() = 0;
-  /// Receding horizon: the next solve's multipliers are the last solve's moved `vars`
-  /// variables and `rows` constraints towards the front (the last ones kept), as the plan is.
-  virtual void shiftWarmStart(int vars, int rows) = 0;
 };
 
 std::unique_ptr<StepSolver> makeIpoptStepSolver(const SolverSettings& settings);
