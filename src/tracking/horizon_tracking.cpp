@@ -18,8 +18,8 @@ constexpr double kMargin = 1.0 - 1e-6;
 constexpr double kFeasible = 1e-7;
 constexpr double kDriveSlack = 1e-5;
 // rad kept inside the first step's steering arcs: the alignment rows hold to the solver's
-// tolerance, so the command's angle (from the chart) may differ from delta_0 by ~1e-8.
-constexpr double kArcInset = 1e-7;
+// tolerance (1e-7), so the command's angle (from the chart) may differ from delta_0 by that.
+constexpr double kArcInset = 1e-6;
 constexpr double kNoBound = 1e19;
 
 }  // namespace

@@ -43,7 +43,7 @@ TrackingRun runSuitePath(TrackerKind kind, const std::string& name, const Tracke
 class HorizonSuite : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(HorizonSuite, IpoptTracksWithoutFallbacksOrViolations) {
-  const TrackingRun r = runSuitePath(TrackerKind::Ipopt, GetParam(), horizonConfig(10));
+  const TrackingRun r = runSuitePath(TrackerKind::Ipopt, GetParam(), horizonConfig(11));
   const RunMetrics& m = r.metrics;
   EXPECT_TRUE(m.finished);
   EXPECT_EQ(m.fallbacks, 0);

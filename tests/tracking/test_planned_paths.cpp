@@ -65,3 +65,24 @@ TEST(PlannedPaths, IpoptDrivesAWarehousePlanToTheEnd) {
   EXPECT_EQ(m.limit_violations, 0);
   EXPECT_LE(m.reference_ratio, 1.10);  // the full-limit bound: completion_ratio (bench track)
 }
+
+// The receding horizon on the two planned paths the short program needed fallbacks on (bench
+// track: maze_corners 458, doorway_crab 43), with the default actuators as bench track runs
+// them: none, and no command breaking a limit.
+TEST(PlannedPaths, RecedingHorizonNeedsNoFallbackOnMazeAndDoorway) {
+  for (const char* scenario : {"maze_corners", "doorway_crab"}) {
+    const std::vector<Pose2> path = plannedPath(scenario);
+    ASSERT_GT(path.size(), 10u) << scenario;
+    TrackerConfig config;
+    config.solver.horizon_steps = 11;
+    config.solver.max_cpu_time = 60.0;  // the program's outcome, not the machine's speed
+    const auto ref = ReferenceTrajectory::fromPath(path, config);
+    auto tracker = makeTracker(TrackerKind::Ipopt, config, ref);
+    RunOptions o;
+    o.seed = 1;
+    const TrackingRun r = runTracking(*tracker, ref, config, o);
+    EXPECT_TRUE(r.metrics.finished) << scenario;
+    EXPECT_EQ(r.metrics.fallbacks, 0) << scenario;
+    EXPECT_EQ(r.metrics.limit_violations, 0) << scenario;
+  }
+}
