@@ -19,10 +19,9 @@ using namespace fourws::tracking::detail;
 
 namespace {
 
-// A random but well-formed program of `steps` steps.
-HorizonData randomData(sim::Random& rng, int steps) {
+// The paper robot's geometry and limits in a program of `steps` steps (0.02 s, then 0.1 s).
+HorizonData paperData(int steps, double rate_max, double accel_max) {
   const RobotGeometry g = RobotGeometry::paper();
-  auto u = [&](double lo, double hi) { return lo + (hi - lo) * rng.uniform(); };
   HorizonData d;
   d.resize(steps);
   d.p = g.p();
@@ -30,10 +29,18 @@ HorizonData randomData(sim::Random& rng, int steps) {
   d.v_max = 1.0;
   d.mu_g = 0.6 * 9.81;
   d.drive_accel = 1.5;
-  d.rate_max = 2.0;
-  d.accel_max = 20.0;
+  d.rate_max = rate_max;
+  d.accel_max = accel_max;
   d.range_lo = -0.5 * kPi;
   d.range_hi = 0.5 * kPi;
+  for (int k = 0; k < steps; ++k) d.h[static_cast<std::size_t>(k)] = k == 0 ? 0.02 : 0.1;
+  return d;
+}
+
+// A random but well-formed program of `steps` steps.
+HorizonData randomData(sim::Random& rng, int steps) {
+  auto u = [&](double lo, double hi) { return lo + (hi - lo) * rng.uniform(); };
+  HorizonData d = paperData(steps, 2.0, 20.0);
   d.start = {u(-1, 1), u(-1, 1), u(-3, 3)};
   d.chart_prev = Eigen::Vector3d(u(-1, 1), u(-1, 1), u(-1, 1)).normalized();
   d.weights.steering = u(0.0, 1.0);
@@ -48,7 +55,6 @@ HorizonData randomData(sim::Random& rng, int steps) {
   }
   for (int k = 0; k < steps; ++k) {
     const auto kk = static_cast<std::size_t>(k);
-    d.h[kk] = k == 0 ? 0.02 : 0.1;
     d.plane[kk] = Eigen::Vector3d(u(-1, 1), u(-1, 1), u(-1, 1)).normalized();
     StepTarget& t = d.target[kk];
     t.x = u(-1, 1);
@@ -220,17 +226,7 @@ namespace {
 // whose steering must move within the rate and acceleration limits.
 HorizonData turningCase(int steps) {
   const RobotGeometry g = RobotGeometry::paper();
-  HorizonData d;
-  d.resize(steps);
-  d.p = g.p();
-  for (int i = 0; i < kWheels; ++i) d.wheel[static_cast<std::size_t>(i)] = g.wheel(i);
-  d.v_max = 1.0;
-  d.mu_g = 0.6 * 9.81;
-  d.drive_accel = 1.5;
-  d.rate_max = 1.0;
-  d.accel_max = 5.0;
-  d.range_lo = -0.5 * kPi;
-  d.range_hi = 0.5 * kPi;
+  HorizonData d = paperData(steps, 1.0, 5.0);
   d.chart_prev = {1.0, 0.0, 0.0};
   for (std::size_t i = 0; i < kWheels; ++i) {
     d.branch[i] = 1.0;
@@ -242,7 +238,6 @@ HorizonData turningCase(int steps) {
   const double omega = 0.5, v = 0.5;
   for (int k = 0; k < steps; ++k) {
     const auto kk = static_cast<std::size_t>(k);
-    d.h[kk] = k == 0 ? 0.02 : 0.1;
     t += d.h[kk];
     d.plane[kk] = {1.0, 0.0, 0.0};
     StepTarget& tg = d.target[kk];
