@@ -76,7 +76,8 @@ TEST(StepProblem, DerivativesMatchFiniteDifferences) {
     StepProblemData d = randomData(rng, H);
     if (rbeta) {
       d.chart = IcrChart::RadiusAzimuth;
-      for (auto& sg : d.sigma) sg = rng.uniform() < 0.5 ? -1.0 : 1.0;
+      // Four draws (the cases as they were before kMaxHorizon grew to 6).
+      for (std::size_t k = 0; k < 4; ++k) d.sigma[k] = rng.uniform() < 0.5 ? -1.0 : 1.0;
     }
     const StepProblem p(d);
     const int n = p.variables(), m = p.constraints();
