@@ -69,8 +69,7 @@ TEST(PlannedPaths, IpoptDrivesAWarehousePlanToTheEnd) {
 // The receding horizon drives the two planned paths the short program needs fallbacks on
 // (bench track: maze_corners, doorway_crab) to their end within every limit, with the default
 // actuators as bench track runs them. (Not yet without fallbacks: measured 307 and 43, as many
-// as the short program's 303 and 58; the first step's four steering arcs then admit no
-// common ICR.)
+// as the short program's 303 and 58, in episodes with a wheel at the steering range's end.)
 TEST(PlannedPaths, RecedingHorizonDrivesMazeAndDoorwayWithinTheLimits) {
   for (const char* scenario : {"maze_corners", "doorway_crab"}) {
     const std::vector<Pose2> path = plannedPath(scenario);
