@@ -36,19 +36,18 @@ TrackerStatus OptimizingTracker::trackHorizon(const TrackerInput& in, double tau
   out.solver_ran = true;
   const detail::StepSolveOutcome res = solver_->solve(problem, H.x.data());
   out.iterations = res.iterations;
-  TrackerStatus result = TrackerStatus::Working;
   // (The solver's multipliers stay where they are: each step of the next warm start is close
   // to the same step of this plan.)
-  const bool solved = res.converged && problem.maxViolation(H.x.data()) <= kFeasible;
-  if (solved) {
-    // the first step of the solution is sent
-  } else if (H.plan_valid && problem.firstStepViolation(H.start.data()) <= kFeasible) {
-    std::copy(H.start.begin(), H.start.end(), H.x.begin());
-    ++stats_.fallbacks_shifted;
-    result = TrackerStatus::FallbackShifted;
-  } else {
-    geometricFallback(d.branch, H.x.data());
-    result = TrackerStatus::FallbackGeometric;
+  TrackerStatus result = TrackerStatus::Working;
+  if (!res.converged || problem.maxViolation(H.x.data()) > kFeasible) {
+    if (H.plan_valid && problem.firstStepViolation(H.start.data()) <= kFeasible) {
+      std::copy(H.start.begin(), H.start.end(), H.x.begin());  // the last plan, moved on
+      ++stats_.fallbacks_shifted;
+      result = TrackerStatus::FallbackShifted;
+    } else {
+      geometricFallback(d.branch, H.x.data());
+      result = TrackerStatus::FallbackGeometric;
+    }
   }
   const TrackerStatus r = command(in, H.x.data(), result, out);
   H.plan_valid = result != TrackerStatus::FallbackGeometric;

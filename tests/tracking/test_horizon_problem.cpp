@@ -10,6 +10,7 @@
 
 #include "fourws/angles.hpp"
 #include "fourws/sim/random.hpp"
+#include "random_program.hpp"
 #include "horizon_problem.hpp"
 #include "step_solver.hpp"
 
@@ -56,23 +57,9 @@ HorizonData randomData(sim::Random& rng, int steps) {
   for (int k = 0; k < steps; ++k) {
     const auto kk = static_cast<std::size_t>(k);
     d.plane[kk] = Eigen::Vector3d(u(-1, 1), u(-1, 1), u(-1, 1)).normalized();
-    StepTarget& t = d.target[kk];
-    t.x = u(-1, 1);
-    t.y = u(-1, 1);
-    t.yaw = u(-3, 3);
-    const double chi = u(-3, 3);
-    t.cos_chi = std::cos(chi);
-    t.sin_chi = std::sin(chi);
-    t.twist = {u(-1, 1), u(-1, 1), u(-1, 1)};
-    t.chart = {u(-1, 1), u(-1, 1), u(-1, 1)};
+    d.target[kk] = test::randomTarget(rng);
   }
   return d;
-}
-
-std::vector<double> randomPoint(sim::Random& rng, int n) {
-  std::vector<double> x(static_cast<std::size_t>(n));
-  for (auto& v : x) v = -1.0 + 2.0 * rng.uniform();
-  return x;
 }
 
 using Dense = std::vector<std::vector<double>>;
@@ -114,12 +101,12 @@ TEST(HorizonProblem, DerivativesMatchFiniteDifferences) {
     const int N = 2 + trial % 4;
     const HorizonData d = randomData(rng, N);
     const HorizonProblem p(d);
-    const std::vector<double> x = randomPoint(rng, p.variables());
+    const std::vector<double> x = test::randomPoint(rng, p.variables());
     const int n = p.variables(), m = p.constraints();
     std::vector<double> grad(static_cast<std::size_t>(n));
     p.gradient(x.data(), grad.data());
     const Dense J = denseJacobian(p, x);
-    std::vector<double> lambda = randomPoint(rng, m);
+    std::vector<double> lambda = test::randomPoint(rng, m);
     const double f_factor = 0.5 + rng.uniform();
     const std::vector<double> lg = lagrangianGradient(p, x, f_factor, lambda);
     // Dense Hessian of the Lagrangian from the sparse lower triangle.
@@ -197,7 +184,7 @@ TEST(HorizonProblem, SparsityIsBandedByStepAndLinearInTheSteps) {
     }
     // Every structural zero is a zero: the dense Jacobian at a random point has no entry
     // outside the pattern (the finite-difference test compares the values).
-    const std::vector<double> x = randomPoint(rng, p.variables());
+    const std::vector<double> x = test::randomPoint(rng, p.variables());
     std::vector<double> gp(static_cast<std::size_t>(p.constraints())), gm(gp);
     for (int j = 0; j < p.variables(); ++j) {
       std::vector<double> xp = x, xm = x;

@@ -8,6 +8,7 @@
 
 #include "fourws/angles.hpp"
 #include "fourws/sim/random.hpp"
+#include "random_program.hpp"
 #include "step_problem.hpp"
 #include "step_solver.hpp"
 
@@ -45,23 +46,9 @@ StepProblemData randomData(sim::Random& rng, int horizon) {
       d.cone_lo[kk][i] = d.branch[i] * unit(c - 0.1);
       d.cone_hi[kk][i] = d.branch[i] * unit(c + 0.1);
     }
-    StepTarget& t = d.target[kk];
-    t.x = u(-1, 1);
-    t.y = u(-1, 1);
-    t.yaw = u(-3, 3);
-    const double chi = u(-3, 3);
-    t.cos_chi = std::cos(chi);
-    t.sin_chi = std::sin(chi);
-    t.twist = {u(-1, 1), u(-1, 1), u(-1, 1)};
-    t.chart = {u(-1, 1), u(-1, 1), u(-1, 1)};
+    d.target[kk] = test::randomTarget(rng);
   }
   return d;
-}
-
-std::vector<double> randomPoint(sim::Random& rng, int n) {
-  std::vector<double> x(static_cast<std::size_t>(n));
-  for (auto& v : x) v = -1.0 + 2.0 * rng.uniform();
-  return x;
 }
 
 }  // namespace
@@ -81,7 +68,7 @@ TEST(StepProblem, DerivativesMatchFiniteDifferences) {
     }
     const StepProblem p(d);
     const int n = p.variables(), m = p.constraints();
-    std::vector<double> x = randomPoint(rng, n);
+    std::vector<double> x = test::randomPoint(rng, n);
     if (rbeta)
       for (int k = 0; k < H; ++k) x[static_cast<std::size_t>(4 * k)] = 0.5 + 2.5 * rng.uniform();
     // Gradient.
@@ -119,7 +106,7 @@ TEST(StepProblem, DerivativesMatchFiniteDifferences) {
       }
     }
     // Hessian of the Lagrangian: finite differences of its gradient.
-    std::vector<double> lambda = randomPoint(rng, m);
+    std::vector<double> lambda = test::randomPoint(rng, m);
     const double sigma = 0.7;
     auto lagGrad = [&](const std::vector<double>& xx) {
       std::vector<double> g(static_cast<std::size_t>(n));
