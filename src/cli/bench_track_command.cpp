@@ -35,6 +35,9 @@ namespace {
 
 struct BenchArgs {
   std::string trackers = "ipopt,nlopt,direct,swerve", paths, actuators = "default", robot;
+  /// Receding-horizon steps of the optimizing trackers, comma-separated (0 = the short
+  /// program); empty: the robot file's. More than one: each run labelled <tracker>-h<N>.
+  std::string horizon_steps;
   std::uint64_t seed = 1;
   int random = 3, jobs = 1;
   bool json = false;
@@ -49,6 +52,8 @@ struct BenchArgs {
 struct Case {
   std::size_t path;
   tracking::TrackerKind tracker;
+  int horizon = -1;  ///< solver.horizon_steps, or -1: the robot file's
+  std::string label;
 };
 
 std::vector<std::string> splitList(const std::string& s) {
@@ -102,10 +107,11 @@ std::vector<eval::SuitePath> plannedSuite(const BenchArgs& a, const RobotConfig&
   return out;
 }
 
-nlohmann::json runCase(const eval::SuitePath& p, tracking::TrackerKind kind,
-                       const RobotConfig& robot, const tracking::TrackerConfig& config,
-                       const sim::ActuatorModel& act, const PlantArgs& plant_args,
-                       std::uint64_t seed, const std::string& runs) {
+nlohmann::json runCase(const eval::SuitePath& p, const Case& c, const RobotConfig& robot,
+                       tracking::TrackerConfig config, const sim::ActuatorModel& act,
+                       const PlantArgs& plant_args, std::uint64_t seed, const std::string& runs) {
+  const tracking::TrackerKind kind = c.tracker;
+  if (c.horizon >= 0) config.solver.horizon_steps = config.solver.nlopt_horizon_steps = c.horizon;
   const auto ref = tracking::ReferenceTrajectory::fromPath(p.poses, config);
   auto tracker = tracking::makeTracker(kind, config, ref);
   eval::RunOptions opt;
@@ -116,7 +122,11 @@ nlohmann::json runCase(const eval::SuitePath& p, tracking::TrackerKind kind,
   const auto run = eval::runTracking(*tracker, ref, config, *plant, opt);
   nlohmann::json j = metricsJson(run.metrics);
   j["path"] = p.name;
-  j["tracker"] = tracking::toString(kind);
+  j["tracker"] = c.label;
+  const auto solver =
+      kind == tracking::TrackerKind::Nlopt ? tracking::SolverKind::Nlopt : tracking::SolverKind::Ipopt;
+  j["horizon_steps"] = tracking::horizonSteps(config, solver);
+  j["horizon_s"] = tracking::horizonSeconds(config, solver);
   if (!runs.empty()) {
     nlohmann::json summary = limitsJson(config);
     summary["tracker"] = j["tracker"];
@@ -124,8 +134,7 @@ nlohmann::json runCase(const eval::SuitePath& p, tracking::TrackerKind kind,
     summary.update(plantJson(plant_args));
     summary["seed"] = seed;
     summary["metrics"] = j;
-    writeRunFolder(std::filesystem::path(runs) / (p.name + "_" + j["tracker"].get<std::string>()),
-                   run, summary);
+    writeRunFolder(std::filesystem::path(runs) / (p.name + "_" + c.label), run, summary);
   }
   return j;
 }
@@ -275,9 +284,22 @@ int runBench(const BenchArgs& a) {
   std::vector<tracking::TrackerKind> kinds;
   for (const auto& t : splitList(a.trackers)) kinds.push_back(tracking::parseTrackerKind(t));
   if (kinds.empty()) throw std::invalid_argument("--trackers: empty list");
+  std::vector<int> horizons;
+  for (const auto& h : splitList(a.horizon_steps)) horizons.push_back(std::stoi(h));
   std::vector<Case> cases;
   for (std::size_t p = 0; p < suite.size(); ++p)
-    for (auto k : kinds) cases.push_back({p, k});
+    for (auto k : kinds) {
+      const std::string name = tracking::toString(k);
+      const bool optimizing = k == tracking::TrackerKind::Ipopt ||
+                              k == tracking::TrackerKind::Nlopt ||
+                              k == tracking::TrackerKind::IpoptRBeta;
+      if (!optimizing || horizons.empty()) {
+        cases.push_back({p, k, -1, name});
+        continue;
+      }
+      for (int h : horizons)
+        cases.push_back({p, k, h, horizons.size() > 1 ? name + "-h" + std::to_string(h) : name});
+    }
 
   std::vector<nlohmann::json> rows(cases.size());
   std::size_t done = 0;
@@ -286,13 +308,13 @@ int runBench(const BenchArgs& a) {
     ++done;
     std::ostringstream detail;
     detail << "[" << done << "/" << cases.size() << "] " << suite[cases[i].path].name << " "
-           << tracking::toString(cases[i].tracker);
+           << cases[i].label;
     bar.update(static_cast<double>(done) / static_cast<double>(cases.size()), detail.str());
   };
   const int jobs = std::min<int>(a.jobs, static_cast<int>(cases.size()));
   if (jobs <= 1) {
     for (std::size_t i = 0; i < cases.size(); ++i) {
-      rows[i] = runCase(suite[cases[i].path], cases[i].tracker, robot, config, act, a.plant, a.seed, a.runs);
+      rows[i] = runCase(suite[cases[i].path], cases[i], robot, config, act, a.plant, a.seed, a.runs);
       progress(i);
     }
   } else {
@@ -314,7 +336,8 @@ int runBench(const BenchArgs& a) {
           std::string line;
           try {
             line = std::to_string(i) + " " +
-                   runCase(suite[cases[i].path], cases[i].tracker, robot, config, act, a.plant, a.seed, a.runs).dump() +
+                   runCase(suite[cases[i].path], cases[i], robot, config, act, a.plant, a.seed,
+                           a.runs).dump() +
                    "\n";
           } catch (const std::exception&) {
             status = 1;
@@ -382,6 +405,10 @@ int runBench(const BenchArgs& a) {
     j["config"].update(plantJson(a.plant));
     j["config"]["seed"] = a.seed;
     j["config"]["horizon"] = config.solver.horizon;
+    j["config"]["horizon_steps"] = tracking::horizonSteps(config);
+    j["config"]["horizon_s"] = tracking::horizonSeconds(config);
+    j["config"]["nlopt_horizon_steps"] =
+        tracking::horizonSteps(config, tracking::SolverKind::Nlopt);
     j["cases"] = got;
     j["goals"] = goals;
     std::cout << j.dump(2) << "\n";
@@ -421,6 +448,9 @@ void addBenchTrackCommand(CLI::App& bench, int& exit_code) {
   sub->add_option("--trackers", a->trackers, "comma-separated: ipopt,nlopt,direct,swerve,ipopt-rbeta")
       ->capture_default_str();
   sub->add_option("--paths", a->paths, "comma-separated suite path names (default: all)");
+  sub->add_option("--horizon-steps", a->horizon_steps,
+                  "comma-separated receding-horizon steps of ipopt/nlopt, 0 = the short program "
+                  "(default: the robot file's); several: runs labelled <tracker>-h<N>");
   sub->add_option("--robot", a->robot, kRobotHelp);
   sub->add_option("--actuators", a->actuators, "ideal or default")
       ->check(CLI::IsMember({"ideal", "default"}))

@@ -21,10 +21,10 @@ std::mutex& ipoptMutex() {
 using Ipopt::Index;
 using Ipopt::Number;
 
-// The TNLP view of one StepProblem, with the iterate of the last solve kept for warm starts.
+// The TNLP view of one Program, with the iterate of the last solve kept for warm starts.
 class StepTnlp : public Ipopt::TNLP {
  public:
-  const StepProblem* problem = nullptr;
+  const Program* problem = nullptr;
   std::vector<double> x, z_l, z_u, lambda;  // start (in) and solution (out)
   bool warm = false;
   bool finalized = false;
@@ -113,7 +113,7 @@ class IpoptStepSolver final : public StepSolver {
     opt->SetIntegerValue("acceptable_iter", 1);
     opt->SetNumericValue("acceptable_constr_viol_tol", 1e-8);
     opt->SetNumericValue("acceptable_compl_inf_tol", 1e-6);
-    // The KKT matrix has under 100 rows: AMD ordering and no scaling instead of MUMPS's automatic
+    // The short program's KKT matrix has under 100 rows: AMD ordering and no scaling instead of MUMPS's automatic
     // choices (which analyse the matrix at every factorisation).
     opt->SetIntegerValue("mumps_scaling", 0);
     opt->SetIntegerValue("mumps_pivot_order", 0);
@@ -121,6 +121,16 @@ class IpoptStepSolver final : public StepSolver {
     opt->SetNumericValue("warm_start_bound_push", 1e-6);
     opt->SetNumericValue("warm_start_mult_bound_push", 1e-6);
     opt->SetNumericValue("warm_start_slack_bound_push", 1e-6);
+    if (s.horizon_steps > 0) {
+      // The receding horizon, re-solved every control period from the last plan: an iterate
+      // within the feasibility the tracker checks (1e-7) and the coarser acceptable level is
+      // taken. Measured (s_curve_heading, point_turn_go, N = 11): 6.1 -> 3.6 and 3.3 -> 2.2
+      // iterations a step, the same errors and steering travel to 0.01 mm and 0.01 rad.
+      opt->SetNumericValue("constr_viol_tol", 1e-7);
+      opt->SetNumericValue("acceptable_constr_viol_tol", 1e-7);
+      opt->SetNumericValue("acceptable_tol", 1e-3);
+      opt->SetNumericValue("acceptable_compl_inf_tol", 1e-5);
+    }
     ok_ = app_->Initialize("") == Ipopt::Solve_Succeeded;  // "": never read ./ipopt.opt
     tnlp_ = new StepTnlp();
   }
@@ -130,7 +140,7 @@ class IpoptStepSolver final : public StepSolver {
     app_ = nullptr;
   }
 
-  StepSolveOutcome solve(const StepProblem& problem, double* x) override {
+  StepSolveOutcome solve(const Program& problem, double* x) override {
     StepSolveOutcome out;
     if (!ok_) return out;
     const int n = problem.variables(), m = problem.constraints();
@@ -167,6 +177,7 @@ class IpoptStepSolver final : public StepSolver {
   }
 
   void forgetWarmStart() override { tnlp_->warm = false; }
+
 
  private:
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;

@@ -65,3 +65,25 @@ TEST(PlannedPaths, IpoptDrivesAWarehousePlanToTheEnd) {
   EXPECT_EQ(m.limit_violations, 0);
   EXPECT_LE(m.reference_ratio, 1.10);  // the full-limit bound: completion_ratio (bench track)
 }
+
+// The receding horizon drives the two planned paths the short program needs fallbacks on
+// (bench track: maze_corners, doorway_crab) to their end within every limit, with the default
+// actuators as bench track runs them. (Not yet without fallbacks: measured 307 and 43, as many
+// as the short program's 303 and 58, in episodes with a wheel at the steering range's end.)
+TEST(PlannedPaths, RecedingHorizonDrivesMazeAndDoorwayWithinTheLimits) {
+  for (const char* scenario : {"maze_corners", "doorway_crab"}) {
+    const std::vector<Pose2> path = plannedPath(scenario);
+    ASSERT_GT(path.size(), 10u) << scenario;
+    TrackerConfig config;
+    config.solver.horizon_steps = 11;
+    config.solver.max_cpu_time = 60.0;  // the program's outcome, not the machine's speed
+    const auto ref = ReferenceTrajectory::fromPath(path, config);
+    auto tracker = makeTracker(TrackerKind::Ipopt, config, ref);
+    RunOptions o;
+    o.seed = 1;
+    const TrackingRun r = runTracking(*tracker, ref, config, o);
+    EXPECT_TRUE(r.metrics.finished) << scenario;
+    EXPECT_EQ(r.metrics.limit_violations, 0) << scenario;
+    EXPECT_LT(r.metrics.max_cross_track, 0.05) << scenario;
+  }
+}

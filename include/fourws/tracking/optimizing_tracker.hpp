@@ -20,6 +20,15 @@
 /// correction the short horizon asks for can always be stopped in time, so large errors are
 /// recovered without overshoot or a limit cycle of the rate-limited steering.
 ///
+/// Receding horizon (SolverSettings::horizon_steps, nlopt_horizon_steps > 0): instead of the
+/// short program, N steps (one control period, then horizon_dt each) with each step's chart
+/// point, speed, pose and the constrained algorithm's four steering angles as variables;
+/// constraints step to step: the steering range, rate and acceleration between consecutive
+/// steps (step 0 within the arcs enforceLimits allows), |V_i| <= v_max, |V_i| <= sqrt(mu g
+/// r_i), the drive acceleration; objective: the pose error along the horizon (a terminal
+/// factor on the last), speed, the ICR's distance and change, the steering travel. The first
+/// step is sent, the rest, shifted, is the next warm start (and the first fallback).
+///
 /// Flips are decided for the whole robot by the reference (ReferenceLeg): at a leg boundary the
 /// robot is braked to a stop, every wheel turns to the next leg's angles, and the tracker's
 /// reference clock waits until they are there. Singular wheels hold their angle
@@ -36,6 +45,7 @@
 
 #include <memory>
 
+#include "fourws/tracking/command_limits.hpp"
 #include "fourws/tracking/reference_clock.hpp"
 #include "fourws/tracking/tracker.hpp"
 
@@ -44,7 +54,9 @@ namespace fourws::tracking {
 namespace detail {
 class StepSolver;
 struct StepProblemData;
+struct StepTarget;
 struct StepPlan;
+struct HorizonState;
 }
 
 class OptimizingTracker final : public Tracker {
@@ -71,9 +83,18 @@ class OptimizingTracker final : public Tracker {
   void setUpProblem(const TrackerInput& in, detail::StepProblemData& d) const;
   void warmStart(detail::StepProblemData& d, double* x) const;
   void setTargets(const TrackerInput& in, double tau, detail::StepProblemData& d) const;
+  void setTargets(const TrackerInput& in, double tau, int steps, const double* step_dt,
+                  const Eigen::Vector3d* plane, detail::StepTarget* target) const;
   void setSteeringArcs(const TrackerInput& in, detail::StepProblemData& d) const;
+  /// Wheel i's steering arc at the end of horizon step k, `elapsed` s from now.
+  SteeringArc steeringArc(const TrackerInput& in, std::size_t i, int k, double elapsed) const;
   bool solve(const detail::StepProblemData& d, double* x, TrackerOutput& out);
   TrackerStatus fallBack(const detail::StepProblemData& d, const double* start, double* x);
+  void geometricFallback(const PerWheel<double>& branch, double* x);
+  // The receding horizon (horizon_tracking.cpp), instead of the short program's steps.
+  TrackerStatus trackHorizon(const TrackerInput& in, double tau, TrackerOutput& out);
+  void setUpHorizon(const TrackerInput& in);
+  void warmStartHorizon(double* x);
   TrackerStatus command(const TrackerInput& in, double* x, TrackerStatus result,
                         TrackerOutput& out);
   void finishOutput(const TrackerInput& in, WheelCommands cmd, TrackerOutput& out);
@@ -84,6 +105,7 @@ class OptimizingTracker final : public Tracker {
   ReferenceTrajectory ref_;
   std::unique_ptr<detail::StepSolver> solver_;
   std::unique_ptr<detail::StepPlan> plan_;  ///< the last solution (the next warm start)
+  std::unique_ptr<detail::HorizonState> horizon_;  ///< the receding horizon's program and plan
   bool initialized_ = false;
   TrackerMode mode_ = TrackerMode::Resteering;
   int leg_ = 0;
