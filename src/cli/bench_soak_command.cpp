@@ -38,11 +38,7 @@ int runSoakCommand(const SoakArgs& a) {
   o.tracker = tracking::parseTrackerKind(a.tracker);
   o.seed = a.seed;
   o.robot = robotFromOption(a.robot);
-  try {
-    o.plant = config::parsePlantKind(a.plant.plant);
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(std::string("--plant: ") + e.what());
-  }
+  o.plant = plantKindFromArgs(a.plant);
   o.sensors = sensorsFromArgs(a.plant);
   if (!(a.max_heap_growth_mib >= 0.0))
     throw std::invalid_argument("--max-heap-growth: must be >= 0 MiB");

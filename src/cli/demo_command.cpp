@@ -107,11 +107,7 @@ int runDemo(const DemoArgs& a) {
   rq.plan.seed = a.seed;
   rq.tracker = tracking::parseTrackerKind(a.tracker);
   rq.sim_seed = a.seed;
-  try {
-    rq.plant = config::parsePlantKind(a.plant.plant);
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(std::string("--plant: ") + e.what());
-  }
+  rq.plant = plantKindFromArgs(a.plant);
   rq.sensors = sensorsFromArgs(a.plant);
   ProgressLine bar("demo: tracking", a.quiet);
   rq.on_progress = [&bar](double f) { bar.update(f); };

@@ -17,15 +17,17 @@ void addPlantOptions(CLI::App* sub, PlantArgs& args) {
       ->capture_default_str();
 }
 
-std::unique_ptr<sim::Plant> makeRunPlant(const PlantArgs& args, const RobotConfig& robot,
-                                         const sim::ActuatorModel& act, std::uint64_t seed) {
-  config::PlantKind kind;
+config::PlantKind plantKindFromArgs(const PlantArgs& args) {
   try {
-    kind = config::parsePlantKind(args.plant);
+    return config::parsePlantKind(args.plant);
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(std::string("--plant: ") + e.what());
   }
-  return config::makePlant(kind, robot, act, seed);
+}
+
+std::unique_ptr<sim::Plant> makeRunPlant(const PlantArgs& args, const RobotConfig& robot,
+                                         const sim::ActuatorModel& act, std::uint64_t seed) {
+  return config::makePlant(plantKindFromArgs(args), robot, act, seed);
 }
 
 sim::SensorOptions sensorsFromArgs(const PlantArgs& args) {

@@ -26,6 +26,9 @@ struct PlantArgs {
 /// Adds --plant and --sensors to `sub`, with the defaults already in `args`.
 void addPlantOptions(CLI::App* sub, PlantArgs& args);
 
+/// The plant kind of `args`. @throws std::invalid_argument naming --plant.
+config::PlantKind plantKindFromArgs(const PlantArgs& args);
+
 /// The plant of `args` for `robot` driven through `act`, seeded with `seed` (at rest at the
 /// origin: runTracking resets it to the run's start).
 /// @throws std::invalid_argument naming --plant or the robot field.

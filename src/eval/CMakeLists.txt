@@ -3,6 +3,7 @@
 # soak's robot, fourws::config. A robot's control loop does not need it.
 add_library(fourws_eval
   closed_loop.cpp
+  measured_robot.cpp
   limit_audit.cpp
   suite_paths.cpp
   soak.cpp

@@ -43,15 +43,6 @@ bool clampChanged(const TrackerOutput& out) {
   return false;
 }
 
-tracking::PoseEstimatorOptions estimatorFor(const sim::SensorOptions& sensors) {
-  tracking::PoseEstimatorOptions o;
-  const bool noisy = sensors.pose_noise_xy > 0.0 || sensors.pose_noise_yaw > 0.0;
-  o.fix_gain = noisy ? kNoisyFixGain : 1.0;
-  // Enough odometry for the latency (fixes come every control step).
-  o.history_steps = 32;
-  return o;
-}
-
 TrackingRun runTracking(Tracker& tracker, const ReferenceTrajectory& reference,
                         const TrackerConfig& config, const RunOptions& options) {
   config.validate();
@@ -70,10 +61,8 @@ TrackingRun runTracking(Tracker& tracker, const ReferenceTrajectory& reference,
   config.validate();
   const Pose2 start = options.start.value_or(reference.nodes().front());
   plant.reset(start, options.start_delta);
-  sim::Sensors sensors(config.geometry, options.sensors, options.seed);
-  tracking::PoseEstimator estimator(config.geometry,
-                                    options.estimator.value_or(estimatorFor(options.sensors)));
-  double last_fix_t = -1.0;
+  MeasuredRobot measured(config.geometry, options.sensors,
+                         options.estimator.value_or(estimatorFor(options.sensors)), options.seed);
   const double dt = config.dt;
   const double limit =
       options.time_limit > 0.0 ? options.time_limit : 2.0 * reference.duration() + 10.0;
@@ -101,17 +90,8 @@ TrackingRun runTracking(Tracker& tracker, const ReferenceTrajectory& reference,
       s.delta[i] = st.wheels[i].delta;
       s.V[i] = st.wheels[i].V;
     }
-    const sim::Measurement& meas = sensors.measure(st);
-    const bool new_fix = meas.pose_fix_t > last_fix_t;
-    last_fix_t = std::max(last_fix_t, meas.pose_fix_t);
-    // The fix's time on the control clock (the plant's clock accumulates rounding).
-    const double fix_t = t - (meas.t - meas.pose_fix_t);
-    s.measured.t = t;
-    s.measured.pose = estimator.update(t, meas.delta, meas.V, new_fix ? &meas.pose_fix : nullptr,
-                                       fix_t);
-    s.measured.delta = meas.delta;
-    s.measured.delta_rate = meas.delta_rate;
-    s.measured.V = meas.V;
+    s.measured = measured.measure(st, t);
+    const sim::Measurement& meas = measured.readings();
     s.measured_twist = meas.odometry;
     s.measured_slip = meas.odometry_residual;
     const PathProgress::Projection mp = measured_progress.update(s.measured.pose);

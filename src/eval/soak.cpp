@@ -16,6 +16,7 @@
 #include "fourws/sim/plant.hpp"
 #include "fourws/tracking/reference_trajectory.hpp"
 #include "fourws/eval/closed_loop.hpp"
+#include "fourws/eval/measured_robot.hpp"
 #include "fourws/eval/suite_paths.hpp"
 
 namespace fourws::eval {
@@ -90,8 +91,7 @@ void runEpisode(const SoakOptions& o, sim::Random& rng, SoakResult& res) {
         rng.uniform() * (o.robot.limits.steer_max - o.robot.limits.steer_min);
   const std::unique_ptr<sim::Plant> plant =
       config::makePlant(o.plant, o.robot, o.robot.actuators(), episode_seed, start, start_delta);
-  sim::Sensors sensors(config.geometry, o.sensors, episode_seed);
-  tracking::PoseEstimator estimator(config.geometry, estimatorFor(o.sensors));
+  MeasuredRobot measured(config.geometry, o.sensors, estimatorFor(o.sensors), episode_seed);
   auto tracker = tracking::makeTracker(o.tracker, config, ref);
 
   const long limit_steps = std::min<long>(
@@ -102,10 +102,8 @@ void runEpisode(const SoakOptions& o, sim::Random& rng, SoakResult& res) {
   bool finished = false;
   long stop_steps = 0;
   for (long k = 0; k < limit_steps && res.steps < o.steps; ++k) {
-    const sim::Measurement& meas = sensors.measure(plant->state());
-    const Pose2 est = estimator.update(static_cast<double>(k) * dt, meas.delta, meas.V,
-                                       &meas.pose_fix, static_cast<double>(k) * dt -
-                                                           (meas.t - meas.pose_fix_t));
+    const tracking::TrackerInput& meas = measured.measure(plant->state(), static_cast<double>(k) * dt);
+    const Pose2& est = meas.pose;
     if (rng.uniform() < o.jump_probability) {
       off_x += o.jump_sigma * rng.normal();
       off_y += o.jump_sigma * rng.normal();

@@ -75,13 +75,15 @@ const Measurement& Sensors::measure(const PlantState& truth) {
     const double v = quantise(truth.wheels[i].V, o.wheel_speed_resolution);
     m_.V[i] = o.wheel_speed_noise > 0.0 ? v + o.wheel_speed_noise * rng_.normal() : v;
   }
+  // The rate: exact for exact encoders, else from consecutive readings (0 at the first, the
+  // previous one when no time passed).
   const bool exact_rate = o.steer_resolution == 0.0 && o.steer_noise == 0.0;
   for (std::size_t i = 0; i < kWheels; ++i) {
     if (exact_rate)
       m_.delta_rate[i] = truth.wheels[i].delta_rate;
-    else if (first_ || !(t > prev_t))
-      m_.delta_rate[i] = first_ ? 0.0 : m_.delta_rate[i];
-    else
+    else if (first_)
+      m_.delta_rate[i] = 0.0;
+    else if (t > prev_t)
       m_.delta_rate[i] = (m_.delta[i] - prev_delta[i]) / (t - prev_t);
   }
   const TwistEstimate odo = twistFromWheels(geom_, m_.delta, m_.V);

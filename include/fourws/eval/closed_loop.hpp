@@ -12,6 +12,7 @@
 #include "fourws/sim/sensors.hpp"
 #include "fourws/sim/simulator.hpp"
 #include "fourws/eval/limit_audit.hpp"
+#include "fourws/eval/measured_robot.hpp"
 #include "fourws/tracking/pose_estimator.hpp"
 #include "fourws/tracking/tracker.hpp"
 
@@ -141,11 +142,6 @@ struct TrackingRun {
 
 /// The tracker's input at time t from the simulator's state (exact measurements).
 tracking::TrackerInput measuredInput(const sim::SimState& state, double t);
-/// The estimator a run uses with `sensors` unless told otherwise: every fix taken as it is
-/// (fix_gain 1) when the fixes carry no noise, else fix_gain kNoisyFixGain.
-tracking::PoseEstimatorOptions estimatorFor(const sim::SensorOptions& sensors);
-/// The gain of estimatorFor for noisy fixes (docs/plant.md "Sensors": how it was chosen).
-inline constexpr double kNoisyFixGain = 0.1;
 
 /// Runs `tracker` on `plant` (reset to options.start, or the path's first pose, at rest with
 /// the steering at options.start_delta), seeing it through options.sensors seeded with
