@@ -50,7 +50,8 @@ TRAJECTORY_COLUMNS = _STATE_COLUMNS + tuple(
     f"{q}{w}" for q in ("slip_speed", "slip_angle", "utilization") for w in _WHEELS)
 #: Columns of TrackResult.measurements (measurements.csv: what the tracker was given, the
 #: estimated pose, the odometry twist and residual, the encoder readings, then the rates).
-MEASUREMENTS_COLUMNS = _STATE_COLUMNS + tuple("delta_rate" + w for w in _WHEELS)
+MEASUREMENTS_COLUMNS = (_STATE_COLUMNS + tuple("delta_rate" + w for w in _WHEELS) + ("pose_age",)
+                        + tuple("drive_torque" + w for w in _WHEELS))
 #: Columns of TrackResult.commands (commands.csv; mode 0 tracking / 1 resteering, result an
 #: index into TRACKER_STATUSES).
 COMMANDS_COLUMNS = ("t", "R", "beta", "d") + tuple("delta" + w for w in _WHEELS) + tuple(
@@ -113,7 +114,7 @@ class TrackResult(NamedTuple):
     """A closed-loop run (track, replay): trajectory (N, 30), TRAJECTORY_COLUMNS (the truth);
     commands (N, 16), COMMANDS_COLUMNS; summary dict (its "metrics" are those of the CLI's
     summary.json); finished: the tracker reached the path's end within its tolerances;
-    measurements (N, 22), MEASUREMENTS_COLUMNS (what the tracker was given)."""
+    measurements (N, 27), MEASUREMENTS_COLUMNS (what the tracker was given)."""
     trajectory: np.ndarray
     commands: np.ndarray
     summary: dict

@@ -51,13 +51,13 @@ py::object jsonToPython(const nlohmann::json& j) {
 py::tuple poseTuple(const Pose2& p) { return py::make_tuple(p.x, p.y, p.yaw); }
 py::tuple twistTuple(const Twist& t) { return py::make_tuple(t.vx, t.vy, t.omega); }
 
-// The run as arrays: trajectory (N, 30), commands (N, 16) and measurements (N, 22), see
+// The run as arrays: trajectory (N, 30), commands (N, 16) and measurements (N, 27), see
 // TRAJECTORY_COLUMNS, COMMANDS_COLUMNS and MEASUREMENTS_COLUMNS in fourws/__init__.py (the
 // columns of trajectory.csv, commands.csv and measurements.csv, with mode and result as numbers).
 py::tuple runArrays(const eval::TrackingRun& run) {
   const auto n = static_cast<py::ssize_t>(run.samples.size());
   py::array_t<double> traj({n, py::ssize_t{30}}), cmds({n, py::ssize_t{16}}),
-      meas({n, py::ssize_t{22}});
+      meas({n, py::ssize_t{27}});
   double* t = traj.mutable_data();
   double* c = cmds.mutable_data();
   double* m = meas.mutable_data();
@@ -85,6 +85,8 @@ py::tuple runArrays(const eval::TrackingRun& run) {
     for (double d : in.delta) *m++ = d;
     for (double v : in.V) *m++ = v;
     for (double r : in.delta_rate) *m++ = r;
+    *m++ = in.pose_age;
+    for (double q : in.drive_torque) *m++ = q;
     const tracking::TrackerOutput& o = s.output;
     *c++ = s.t;
     *c++ = o.icr.R();

@@ -18,6 +18,7 @@ add_library(fourws_cli STATIC
   bench_track_command.cpp
   replay_command.cpp
   bench_soak_command.cpp
+  bench_faults_command.cpp
 )
 # Commands find scripts/*.py (plots, figures) and robots/, maps/ in the source tree, and run
 # them with Debian's python3 (matplotlib).

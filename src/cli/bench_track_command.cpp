@@ -122,6 +122,8 @@ nlohmann::json runCase(const eval::SuitePath& p, const Case& c, const RobotConfi
   const auto run = eval::runTracking(*tracker, ref, config, *plant, opt);
   nlohmann::json j = metricsJson(run.metrics);
   j["path"] = p.name;
+  // No fault is injected here: a fault result is a false alarm (issue 15).
+  j["fault_result"] = run.fault.detected ? run.fault.result + " (" + run.fault.check + ")" : "none";
   j["tracker"] = c.label;
   const auto solver =
       kind == tracking::TrackerKind::Nlopt ? tracking::SolverKind::Nlopt : tracking::SolverKind::Ipopt;
@@ -212,6 +214,10 @@ nlohmann::json checkGoals(const std::vector<nlohmann::json>& rows) {
     }
     if (n > 0) goals[name] = {{"met", misses.empty()}, {"missed_on", misses}};
   };
+  // Issue 15: no fault detected on a fault-free run, for every tracker.
+  for (const char* t : {"ipopt", "nlopt", "direct", "swerve"})
+    goal(std::string(t) + "_no_false_alarm", t,
+         [](const nlohmann::json& r) { return r["fault_result"] == "none"; });
   // Issue 10's goals, on every analytic and planned path, for both optimizing trackers.
   for (const char* t : {"ipopt", "nlopt"}) {
     const std::string n = t;

@@ -36,5 +36,7 @@ void addReplayCommand(CLI::App& app, int& exit_code);
 
 // `bench soak`: a tracker stepped 10^6 times against random references and states (soak.hpp).
 void addBenchSoakCommand(CLI::App& bench, int& exit_code);
+// `bench faults`: injected faults, their detection and the stop (bench_faults_command.cpp).
+void addBenchFaultsCommand(CLI::App& bench, int& exit_code);
 
 }  // namespace fourws::cli

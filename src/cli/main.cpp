@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   fourws::cli::addTrackingCommands(app, *bench, exit_code);
   fourws::cli::addReplayCommand(app, exit_code);
   fourws::cli::addBenchSoakCommand(*bench, exit_code);
+  fourws::cli::addBenchFaultsCommand(*bench, exit_code);
 
   try {
     app.parse(argc, argv);

@@ -18,6 +18,7 @@
 #include "commands.hpp"
 #include "fourws/angles.hpp"
 #include "fourws/eval/closed_loop.hpp"
+#include "fourws/sim/faults.hpp"
 #include "fourws/io/recorded_path.hpp"
 #include "fourws/tracking/reference_trajectory.hpp"
 #include "plant_options.hpp"
@@ -107,6 +108,25 @@ nlohmann::json metricsJson(const eval::RunMetrics& m) {
           {"steps", m.steps}};
 }
 
+nlohmann::json faultJson(const eval::FaultReport& f) {
+  nlohmann::json j;
+  nlohmann::json specs = nlohmann::json::array();
+  for (const sim::Fault& x : f.injected) specs.push_back(sim::toString(x));
+  j["kind"] = f.injected.empty() ? "none" : sim::toString(f.injected.front().kind);
+  j["t"] = f.t ? nlohmann::json(*f.t) : nlohmann::json(nullptr);
+  j["faults"] = specs;
+  j["detected"] = f.detected;
+  j["detected_at"] = f.detected ? nlohmann::json(f.detected_at) : nlohmann::json(nullptr);
+  j["stopped_at"] = f.stopped ? nlohmann::json(f.stopped_at) : nlohmann::json(nullptr);
+  j["distance_after"] = f.distance_after;
+  j["result"] = f.detected ? f.result : std::string("none");
+  j["check"] = f.check;
+  j["wheel"] = f.wheel >= 0 ? nlohmann::json(f.wheel + 1) : nlohmann::json(nullptr);
+  j["value"] = f.detected ? nlohmann::json(f.value) : nlohmann::json(nullptr);
+  j["bound"] = f.detected ? nlohmann::json(f.bound) : nlohmann::json(nullptr);
+  return j;
+}
+
 nlohmann::json limitsJson(const tracking::TrackerConfig& c) {
   return {{"L", c.geometry.L()},
           {"W", c.geometry.W()},
@@ -127,6 +147,7 @@ struct TrackArgs {
   std::uint64_t seed = 0;
   PlantArgs plant;
   std::optional<double> dt;  // default: the robot's tracker.dt (0.02 s for the paper robot)
+  std::vector<std::string> faults;  // --fault KIND@T[:WHEEL]
   bool json = false, quiet = false, no_plot = false, strict_columns = false;
 };
 
@@ -149,7 +170,19 @@ int runTrack(const TrackArgs& a) {
   opt.actuators = act;
   opt.seed = a.seed;
   opt.sensors = sensorsFromArgs(a.plant);
+  for (const std::string& f : a.faults) {
+    try {
+      opt.faults.push_back(sim::parseFault(f));
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("--fault: ") + e.what());
+    }
+  }
   const std::unique_ptr<sim::Plant> plant = makeRunPlant(a.plant, robot, act, a.seed);
+  try {
+    eval::FaultInjector(opt.faults).requireSupported(*plant);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("--fault: ") + e.what());
+  }
   if (!a.start.empty()) opt.start = parsePose(a.start, "--start");
   std::optional<tracking::ReferenceTrajectory> ref;
   try {
@@ -180,12 +213,14 @@ int runTrack(const TrackArgs& a) {
   summary["horizon_steps"] = tracking::horizonSteps(config, solver);
   summary["horizon_s"] = tracking::horizonSeconds(config, solver);
   summary["metrics"] = metricsJson(run.metrics);
+  summary["fault"] = faultJson(run.fault);
   try {
     writeRunFolder(dir, run, summary);
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(std::string("--out: ") + e.what());
   }
-  int code = run.metrics.finished ? kExitOk : kExitFailed;
+  // A fault that stopped the run (or a false alarm) fails it, as not finishing does.
+  int code = run.metrics.finished && !run.fault.detected ? kExitOk : kExitFailed;
   if (!a.no_plot) {
     if (!runPlotScript("plot_run.py", "\"" + a.out + "\"")) {
       std::cerr << "fourws track: the plot (scripts/plot_run.py) failed\n";
@@ -200,9 +235,10 @@ int runTrack(const TrackArgs& a) {
     os.precision(4);
     os << a.tracker << " on " << a.path << " (" << a.plant.plant << " plant, " << a.actuators
        << " actuators, " << a.plant.sensors << " sensors, seed " << a.seed << "): "
-       << (m.finished ? "finished"
-                      : m.tracker_finished ? "NOT finished (gave up away from the end)"
-                                           : "NOT finished (time limit)")
+       << (m.finished             ? "finished"
+           : run.fault.detected ? "STOPPED by a fault (" + run.fault.result + ")"
+           : m.tracker_finished ? "NOT finished (gave up away from the end)"
+                                : "NOT finished (time limit)")
        << " in " << m.completion_time << " s, bound " << m.time_bound << " s (x"
        << m.completion_ratio << "), reference " << m.reference_duration << " s (x"
        << m.reference_ratio << ")\n"
@@ -224,6 +260,23 @@ int runTrack(const TrackArgs& a) {
        << "solver step time p50 " << m.solve_p50 * 1e6 << " us, p99 " << m.solve_p99 * 1e6
        << " us, max " << m.solve_max * 1e6 << " us over " << m.solver_steps << " steps\n"
        << "run folder: " << a.out << "\n";
+    const eval::FaultReport& f = run.fault;
+    if (!f.injected.empty() || f.detected) {
+      os << "fault";
+      for (const sim::Fault& x : f.injected) os << " " << sim::toString(x);
+      if (f.detected) {
+        os << ": detected at " << f.detected_at << " s (" << f.result << ", " << f.check;
+        if (f.wheel >= 0) os << ", wheel " << f.wheel + 1;
+        os << "), ";
+        if (f.stopped)
+          os << "stopped at " << f.stopped_at << " s";
+        else
+          os << "NOT stopped";
+      } else {
+        os << ": NOT detected";
+      }
+      os << ", " << f.distance_after << " m after the fault\n";
+    }
     std::cout << os.str();
   }
   return code;
@@ -253,6 +306,10 @@ void addTrackCommand(CLI::App& app, int& exit_code) {
   sub->add_option("--dt", a->dt, "control period, s (default: the robot's, 0.02 s for the paper robot)");
   sub->add_option("--robot", a->robot, kRobotHelp);
   sub->add_option("--start", a->start, "start pose x,y,yaw (default: the path's first pose)");
+  sub->add_option("--fault", a->faults,
+                  "inject a fault, repeatable: KIND@T[:WHEEL] with KIND steer-stuck, drive-lost, "
+                  "pose-dropout, pose-jump or slippery (mujoco only), T in s, WHEEL 1-4 "
+                  "(default 1; steer-stuck and drive-lost only); exit 1 when it stops the run");
   sub->add_option("--out", a->out, "run folder")->required();
   sub->add_flag("--strict-columns", a->strict_columns,
                 "columns other than x, y, yaw, t are an error (default: ignored, with a warning)");

@@ -26,6 +26,11 @@ io::RecordedPath readTrackPath(const std::string& file,
 /// "violations", its worst excesses under "violation_worst_excess").
 nlohmann::json metricsJson(const eval::RunMetrics& m);
 
+/// A run's fault report (summary.json "fault"): kind (the first injected fault's, "none"
+/// without one), t, faults (every spec), detected, detected_at, stopped_at, distance_after,
+/// result, check, wheel (1..4 or null); times null when they did not happen.
+nlohmann::json faultJson(const eval::FaultReport& f);
+
 /// An audit as JSON: steps, violating_steps, non_finite, violations and worst_excess per kind.
 nlohmann::json auditJson(const eval::LimitAudit& audit);
 /// "range 0, speed 0, friction 0, steer_rate 0, steer_accel 3, lead 0, drive_accel 0".

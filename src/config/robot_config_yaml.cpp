@@ -93,6 +93,15 @@ class Reader {
     return n ? readInt(src_, f_.keyOf(key), *n) : fallback;
   }
 
+  bool flag(const std::string& key, bool fallback) {
+    const auto n = f_.take(key);
+    if (!n) return fallback;
+    const std::string k = f_.keyOf(key);
+    if (!n->IsScalar() || (n->Scalar() != "true" && n->Scalar() != "false"))
+      src_.fail(k, "must be true or false");
+    return n->Scalar() == "true";
+  }
+
   // A nested map, or nullopt when absent.
   std::optional<MapFields> map(const std::string& key, bool required) {
     const auto n = f_.take(key, required);
@@ -220,6 +229,27 @@ void readTracker(YamlSource& src, Reader& top, RobotConfig& c) {
   t.finish_position_tolerance = r.number("finish_position_tolerance", "m", t.finish_position_tolerance);
   t.finish_heading_tolerance = r.angle("finish_heading_tolerance", t.finish_heading_tolerance);
   t.finish_timeout = r.number("finish_timeout", "s", t.finish_timeout);
+  if (auto fm = r.map("faults", false)) {
+    Reader rf(src, *fm);
+    auto& d = t.faults;
+    d.enabled = rf.flag("enabled", d.enabled);
+    d.max_cross_track = rf.number("max_cross_track", "m", d.max_cross_track);
+    d.max_heading_error = rf.angle("max_heading_error", d.max_heading_error);
+    d.steer_tolerance = rf.angle("steer_tolerance", d.steer_tolerance);
+    d.steer_stall_rate = rf.number("steer_stall_rate", "rad/s", d.steer_stall_rate);
+    d.speed_tolerance = rf.number("speed_tolerance", "m/s", d.speed_tolerance);
+    d.actuator_time = rf.number("actuator_time", "s", d.actuator_time);
+    d.drive_response_time = rf.number("drive_response_time", "s", d.drive_response_time);
+    d.drive_torque_min = rf.number("drive_torque_min", "N m", d.drive_torque_min);
+    d.drive_torque_active = rf.number("drive_torque_active", "N m", d.drive_torque_active);
+    d.drive_idle_time = rf.number("drive_idle_time", "s", d.drive_idle_time);
+    d.pose_timeout = rf.number("pose_timeout", "s", d.pose_timeout);
+    d.pose_jump_speed = rf.number("pose_jump_speed", "m/s", d.pose_jump_speed);
+    d.pose_jump_yaw_rate = rf.number("pose_jump_yaw_rate", "rad/s", d.pose_jump_yaw_rate);
+    d.slip_speed = rf.number("slip_speed", "m/s", d.slip_speed);
+    d.slip_time = rf.number("slip_time", "s", d.slip_time);
+    fm->finish();
+  }
   f.finish({{"limits",
              "the tracker's limits are the robot's: set v_max, mu, g, steer_rate_max, "
              "steer_accel_max, drive_accel_max at the top level and steer_lag_tau under actuators"},

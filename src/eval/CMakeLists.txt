@@ -8,6 +8,7 @@ add_library(fourws_eval
   suite_paths.cpp
   soak.cpp
   run_csv.cpp
+  fault_injector.cpp
 )
 add_library(fourws::eval ALIAS fourws_eval)
 set_target_properties(fourws_eval PROPERTIES EXPORT_NAME eval OUTPUT_NAME fourws_eval)

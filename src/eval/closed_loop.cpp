@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "fourws/angles.hpp"
+#include "fourws/eval/fault_injector.hpp"
 #include "fourws/tracking/path_progress.hpp"
 
 namespace fourws::eval {
@@ -60,6 +61,8 @@ TrackingRun runTracking(Tracker& tracker, const ReferenceTrajectory& reference,
                         const RunOptions& options) {
   config.validate();
   const Pose2 start = options.start.value_or(reference.nodes().front());
+  FaultInjector injector(options.faults);
+  injector.requireSupported(plant);
   plant.reset(start, options.start_delta);
   MeasuredRobot measured(config.geometry, options.sensors,
                          options.estimator.value_or(estimatorFor(options.sensors)), options.seed);
@@ -74,13 +77,18 @@ TrackingRun runTracking(Tracker& tracker, const ReferenceTrajectory& reference,
   // The audit's "previous commands" before the first one: the steering angles the tracker
   // measured at rest (what it starts from; with ideal sensors options.start_delta).
   std::optional<CommandStreamAuditor> auditor;
-  bool finished = false;
+  bool finished = false, faulted = false;
   std::size_t completion = 0;
   double stop_until = 0.0;
+  FaultReport& report = run.fault;
+  report.injected = injector.faults();
+  report.t = injector.firstTime();
+  Pose2 last_pose = start;
   for (long k = 0;; ++k) {
-    const sim::PlantState& st = plant.state();
     const double t = static_cast<double>(k) * dt;
-    if (!finished && t >= limit) break;
+    if (!finished && !faulted && t >= limit) break;
+    injector.apply(t, plant, measured.sensors());
+    const sim::PlantState& st = plant.state();
     RunSample s;
     s.t = t;
     s.pose = st.pose;
@@ -107,6 +115,32 @@ TrackingRun runTracking(Tracker& tracker, const ReferenceTrajectory& reference,
     plant.step(s.output.commands, dt);
     s.slip = sim::wheelSlipResidual(plant, config.geometry);
     run.samples.push_back(s);
+    // Distance after the fault (or after a false alarm), on the true pose.
+    const Pose2& now = plant.state().pose;
+    if ((report.t && t + dt > *report.t + 1e-9) || (!report.t && faulted))
+      report.distance_after += std::hypot(now.x - last_pose.x, now.y - last_pose.y);
+    last_pose = now;
+    if (!finished && !faulted && isFaultStatus(s.result)) {
+      faulted = true;
+      completion = run.samples.size() - 1;
+      stop_until = t + options.stop_time;
+      report.detected = true;
+      report.detected_at = t;
+      report.result = toString(s.result);
+      report.check = tracker.fault().check;
+      report.wheel = tracker.fault().wheel;
+      report.value = tracker.fault().value;
+      report.bound = tracker.fault().bound;
+    }
+    if (faulted) {
+      const Twist& tw = plant.state().twist;
+      if (std::hypot(tw.vx, tw.vy) + config.geometry.p() * std::abs(tw.omega) < 0.01) {
+        report.stopped = true;
+        report.stopped_at = t + dt;
+        break;
+      }
+      if (t >= stop_until) break;
+    }
     if (options.on_progress)
       options.on_progress(std::min(0.999, t / std::max(reference.duration(), dt)));
     if (!finished && s.result == TrackerStatus::Finished) {
@@ -125,7 +159,7 @@ TrackingRun runTracking(Tracker& tracker, const ReferenceTrajectory& reference,
   RunOutcome outcome;
   outcome.tracker_finished = finished;
   outcome.completion_index =
-      finished ? completion : (run.samples.empty() ? 0 : run.samples.size() - 1);
+      finished || faulted ? completion : (run.samples.empty() ? 0 : run.samples.size() - 1);
   if (options.on_progress) options.on_progress(1.0);
   const Pose2& end = reference.nodes().back();
   if (!run.samples.empty()) {

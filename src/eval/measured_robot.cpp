@@ -26,6 +26,8 @@ const tracking::TrackerInput& MeasuredRobot::measure(const sim::PlantState& trut
   in_.delta = m.delta;
   in_.delta_rate = m.delta_rate;
   in_.V = m.V;
+  in_.drive_torque = m.drive_torque;
+  in_.pose_age = std::max(0.0, m.t - last_fix_t_);
   return in_;
 }
 

@@ -47,12 +47,15 @@ void writeTrajectoryCsv(std::ostream& f, const TrackingRun& run) {
 
 void writeMeasurementsCsv(std::ostream& f, const TrackingRun& run) {
   const auto old_precision = f.precision(12);
-  f << kStateColumns << ",delta_rate1,delta_rate2,delta_rate3,delta_rate4\n";
+  f << kStateColumns << ",delta_rate1,delta_rate2,delta_rate3,delta_rate4,pose_age"
+    << ",drive_torque1,drive_torque2,drive_torque3,drive_torque4\n";
   for (const auto& s : run.samples) {
     const auto& m = s.measured;
     writeState(f, s.t, m.pose, s.measured_twist, s.measured_slip, s.measured_cross_track,
                s.measured_heading_error, m.delta, m.V);
     for (double r : m.delta_rate) f << ',' << r;
+    f << ',' << m.pose_age;
+    for (double q : m.drive_torque) f << ',' << q;
     f << '\n';
   }
   f.precision(old_precision);

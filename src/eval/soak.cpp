@@ -71,7 +71,10 @@ void checkOptions(const SoakOptions& o) {
 
 // One episode of the soak (SoakOptions): adds its steps and findings to `res`.
 void runEpisode(const SoakOptions& o, sim::Random& rng, SoakResult& res) {
-  const tracking::TrackerConfig config = o.robot.trackerConfig();
+  tracking::TrackerConfig config = o.robot.trackerConfig();
+  // The soak's jumps and NaNs are faults by design: with fault detection on, every episode
+  // would end braking after its first jump (the brake's limits are tested in tests/tracking).
+  config.faults.enabled = false;
   const double dt = config.dt;
   const std::uint64_t episode_seed = rng.nextU64();
   // The reference: one of the analytic suite (its random path seeded per episode).

@@ -12,6 +12,7 @@ add_library(fourws_sim
   mjcf_model.cpp
   mujoco_plant.cpp
   sensors.cpp
+  faults.cpp
 )
 add_library(fourws::sim ALIAS fourws_sim)
 set_target_properties(fourws_sim PROPERTIES EXPORT_NAME sim OUTPUT_NAME fourws_sim)

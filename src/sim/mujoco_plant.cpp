@@ -9,6 +9,7 @@
 #include <mutex>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "fourws/angles.hpp"
 #include "sim_validation.hpp"
@@ -118,12 +119,38 @@ struct MujocoPlant::Impl {
       steer_act[k] = requireId(m, mjOBJ_ACTUATOR, "steer" + n);
       drive_act[k] = requireId(m, mjOBJ_ACTUATOR, "drive" + n);
     }
+    base_gainprm.assign(m->actuator_gainprm, m->actuator_gainprm + mjNGAIN * m->nu);
+    base_biasprm.assign(m->actuator_biasprm, m->actuator_biasprm + mjNBIAS * m->nu);
+    base_damping.assign(m->dof_damping, m->dof_damping + m->nv);
+    base_friction.assign(m->geom_friction, m->geom_friction + 3 * m->ngeom);
+  }
+
+  // Faults act on the model's parameters, rebuilt from the ones it was compiled with.
+  void setFaults(const PlantFaults& f) {
+    f.validate();
+    mjModel* m = model.get();
+    for (std::size_t k = 0; k < kWheels; ++k)
+      if (f.steer_stuck[k] && !faults.steer_stuck[k]) stuck_delta[k] = data->qpos[steer_qpos[k]];
+    std::copy(base_gainprm.begin(), base_gainprm.end(), m->actuator_gainprm);
+    std::copy(base_biasprm.begin(), base_biasprm.end(), m->actuator_biasprm);
+    std::copy(base_damping.begin(), base_damping.end(), m->dof_damping);
+    for (int g = 0; g < m->ngeom; ++g)
+      m->geom_friction[3 * g] = base_friction[static_cast<std::size_t>(3 * g)] * f.friction_scale;
+    for (std::size_t k = 0; k < kWheels; ++k) {
+      if (!f.drive_lost[k]) continue;
+      const int a = drive_act[k];
+      std::fill(m->actuator_gainprm + mjNGAIN * a, m->actuator_gainprm + mjNGAIN * (a + 1), 0.0);
+      std::fill(m->actuator_biasprm + mjNBIAS * a, m->actuator_biasprm + mjNBIAS * (a + 1), 0.0);
+      m->dof_damping[spin_dof[k]] = 0.0;
+    }
+    faults = f;
   }
 
   void reset(const Pose2& pose, const PerWheel<double>& start_delta) {
     detail::requireStart(pose, start_delta, actuators.model());
     mjModel* m = model.get();
     mjData* d = data.get();
+    setFaults(PlantFaults{});
     mj_resetData(m, d);
     silenceWarnings(d);
     // Body frame on the floor (kinematics.md origin), tyres just touching it.
@@ -173,6 +200,7 @@ struct MujocoPlant::Impl {
       d->ctrl[drive_act[k]] = std::abs(drive) <= dyn.drive_torque_max
                                   ? kd * spin_set
                                   : std::copysign(dyn.drive_torque_max, drive) + kd * w;
+      if (faults.drive_lost[k]) d->ctrl[drive_act[k]] = 0.0;
     }
   }
 
@@ -187,6 +215,8 @@ struct MujocoPlant::Impl {
     m->opt.timestep = h;
     for (long s = 0; s < n; ++s) {
       actuators.advance(setpoint, h);
+      for (std::size_t k = 0; k < kWheels; ++k)
+        if (faults.steer_stuck[k]) setpoint[k] = WheelState{stuck_delta[k], 0.0, setpoint[k].V};
       setControls();
       mj_step(m, d);
       if (diverged(d))
@@ -217,6 +247,10 @@ struct MujocoPlant::Impl {
       w.delta = d->qpos[steer_qpos[k]];
       w.delta_rate = d->qvel[steer_dof[k]];
       w.V = d->qvel[spin_dof[k]] * r;
+      // The drive's torque: the actuator's force, less the joint damping that stands for the
+      // servo's velocity gain under EulerDamped (0 when the drive is lost).
+      state.drive_torque[k] = d->actuator_force[drive_act[k]] -
+                              m->dof_damping[spin_dof[k]] * d->qvel[spin_dof[k]];
 
       WheelContact& c = state.contact[k];
       c = WheelContact{};
@@ -243,7 +277,8 @@ struct MujocoPlant::Impl {
     }
     for (WheelContact& c : state.contact)
       if (c.in_contact && c.normal_force > 0.0)
-        c.utilization = c.tangential_force / (dyn.mu_ground * c.normal_force);
+        c.utilization =
+            c.tangential_force / (dyn.mu_ground * faults.friction_scale * c.normal_force);
   }
 
   RobotGeometry geom;
@@ -259,6 +294,9 @@ struct MujocoPlant::Impl {
       tyre_geom{}, steer_act{}, drive_act{};
   PerWheel<WheelState> setpoint{};
   PlantState state;
+  std::vector<mjtNum> base_gainprm, base_biasprm, base_damping, base_friction;
+  PlantFaults faults;
+  PerWheel<double> stuck_delta{};
 };
 
 MujocoPlant::MujocoPlant(const RobotGeometry& geom, const ActuatorModel& act, const Dynamics& dyn,
@@ -282,6 +320,8 @@ void MujocoPlant::step(const PerWheel<double>& delta_cmd, const PerWheel<double>
 }
 
 const PlantState& MujocoPlant::state() const { return impl_->state; }
+void MujocoPlant::setFaults(const PlantFaults& faults) { impl_->setFaults(faults); }
+const PlantFaults& MujocoPlant::faults() const { return impl_->faults; }
 const Dynamics& MujocoPlant::dynamics() const { return impl_->dyn; }
 const ActuatorModel& MujocoPlant::actuators() const { return impl_->actuators.model(); }
 const PerWheel<double>& MujocoPlant::steeringBias() const { return impl_->actuators.steeringBias(); }

@@ -56,6 +56,7 @@ void Sensors::reset() {
   rng_ = Random(Random::streamSeed(seed_, 7));
   history_.clear();
   m_ = {};
+  faults_ = {};
   first_ = true;
 }
 
@@ -86,6 +87,7 @@ const Measurement& Sensors::measure(const PlantState& truth) {
     else if (t > prev_t)
       m_.delta_rate[i] = (m_.delta[i] - prev_delta[i]) / (t - prev_t);
   }
+  m_.drive_torque = truth.drive_torque;
   const TwistEstimate odo = twistFromWheels(geom_, m_.delta, m_.V);
   m_.odometry = odo.twist;
   m_.odometry_residual = odo.residual;
@@ -97,7 +99,9 @@ const Measurement& Sensors::measure(const PlantState& truth) {
     fix.y += o.pose_noise_xy * rng_.normal();
   }
   if (o.pose_noise_yaw > 0.0) fix.yaw = wrapToPi(fix.yaw + o.pose_noise_yaw * rng_.normal());
-  history_.push_back({t, fix});
+  fix = {fix.x + faults_.pose_offset.x, fix.y + faults_.pose_offset.y,
+         wrapToPi(fix.yaw + faults_.pose_offset.yaw)};
+  if (!faults_.pose_dropout || history_.empty()) history_.push_back({t, fix});
   // The newest fix at least pose_latency old (the oldest one until the history is that long).
   std::size_t j = 0;
   for (std::size_t k = history_.size(); k-- > 0;) {

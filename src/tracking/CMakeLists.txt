@@ -16,6 +16,7 @@ add_library(fourws_tracking
   direct_tracker.cpp
   swerve_tracker.cpp
   tracker.cpp
+  fault_monitor.cpp
 )
 add_library(fourws::tracking ALIAS fourws_tracking)
 set_target_properties(fourws_tracking PROPERTIES EXPORT_NAME tracking OUTPUT_NAME fourws_tracking)

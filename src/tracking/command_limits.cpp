@@ -134,4 +134,17 @@ WheelCommands holdOnInvalidInput(const TrackerConfig& c, const PerWheel<double>&
   return cmd;
 }
 
+WheelCommands brakeCommand(const TrackerConfig& c, const PerWheel<double>& prev_delta,
+                           const PerWheel<double>& prev_V, const PerWheel<double>& measured_delta,
+                           const PerWheel<double>& prev_rate) {
+  WheelCommands cmd = holdOnInvalidInput(c, prev_delta, prev_V, measured_delta, prev_rate);
+  double fastest = 0.0;
+  for (double v : prev_V) fastest = std::max(fastest, std::isfinite(v) ? std::abs(v) : 0.0);
+  const double dv = c.limits.drive_accel_max * c.dt;
+  const double scale = fastest > dv ? (fastest - dv) / fastest : 0.0;
+  for (std::size_t k = 0; k < kWheels; ++k)
+    cmd.V[k] = std::isfinite(prev_V[k]) ? scale * prev_V[k] : 0.0;
+  return cmd;
+}
+
 }  // namespace fourws::tracking

@@ -18,6 +18,7 @@ DirectTracker::DirectTracker(const TrackerConfig& config, const ReferenceTraject
       progress_(reference.nodes(), config.geometry.p()) {
   config_.validate();
   detail::checkSameGeometry(config_, ref_);
+  monitorPath(config_, ref_);
 }
 
 void DirectTracker::setReference(const ReferenceTrajectory& reference) {
@@ -25,6 +26,7 @@ void DirectTracker::setReference(const ReferenceTrajectory& reference) {
   ReferenceTrajectory ref = reference;
   PathProgress progress(ref.nodes(), config_.geometry.p());
   ref_ = std::move(ref);
+  monitorPath(config_, ref_);
   progress_ = std::move(progress);
   clock_.restart();
 }

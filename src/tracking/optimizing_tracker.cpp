@@ -135,6 +135,7 @@ OptimizingTracker::OptimizingTracker(SolverKind solver, const TrackerConfig& con
     : kind_(solver), config_(config), ref_(reference) {
   config_.validate();
   detail::checkSameGeometry(config_, ref_);
+  monitorPath(config_, ref_);
   if (solver == SolverKind::Nlopt) config_.solver.horizon_steps = config_.solver.nlopt_horizon_steps;
   solver_ = solver == SolverKind::Ipopt ? detail::makeIpoptStepSolver(config_.solver)
                                         : detail::makeNloptStepSolver(config_.solver);
@@ -166,6 +167,7 @@ void OptimizingTracker::setReference(const ReferenceTrajectory& reference) {
   detail::checkSameGeometry(config_, reference);
   ReferenceTrajectory ref = reference;
   ref_ = std::move(ref);
+  monitorPath(config_, ref_);
   leg_ = 0;
   if (!initialized_) {  // the first step starts as after construction
     mode_ = TrackerMode::Resteering;

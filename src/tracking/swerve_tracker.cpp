@@ -13,12 +13,14 @@ SwerveTracker::SwerveTracker(const TrackerConfig& config, const ReferenceTraject
     : config_(config), ref_(reference), settings_(settings) {
   config_.validate();
   detail::checkSameGeometry(config_, ref_);
+  monitorPath(config_, ref_);
 }
 
 void SwerveTracker::setReference(const ReferenceTrajectory& reference) {
   detail::checkSameGeometry(config_, reference);
   ReferenceTrajectory ref = reference;
   ref_ = std::move(ref);
+  monitorPath(config_, ref_);
   first_ = true;
   clock_.restart();
 }

@@ -77,6 +77,7 @@ void TrackerConfig::validate() const {
   detail::requireFinitePositive("finish_position_tolerance", finish_position_tolerance);
   detail::requireFinitePositive("finish_heading_tolerance", finish_heading_tolerance);
   detail::requireFiniteNonNegative("finish_timeout", finish_timeout);
+  faults.validate();
 }
 
 }  // namespace fourws::tracking

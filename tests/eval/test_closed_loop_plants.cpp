@@ -109,11 +109,16 @@ TEST(ClosedLoopPlants, IdealSensorsAreTheTruth) {
 // An icy floor (mu_ground 0.05 against the tracker's mu 0.6): the circle's 0.9 m/s on 1 m
 // asks 0.81 m/s^2 of lateral acceleration, more than mu_ground g = 0.49 m/s^2, so the tyres
 // reach their friction limit and the robot slides off the path, which no kinematic plant can
-// show (it tracks the same run within millimetres).
+// show (it tracks the same run within millimetres). Fault detection is off to measure the
+// slide; with it on, the slide (the pose moving unlike the wheels) stops the run.
 TEST(ClosedLoopPlants, SlipperyFloorSlidesWhereTheKinematicPlantCannot) {
   RunSetup s;
   s.sensors = sim::SensorOptions::ideal();
   s.robot.dynamics.mu_ground = 0.05;
+  const TrackingRun detected = runOn(config::PlantKind::Mujoco, "circle_1m", s);
+  EXPECT_EQ(detected.fault.result, "error_diverged");
+  EXPECT_TRUE(detected.fault.stopped);
+  s.robot.tuning.faults.enabled = false;
   const TrackingRun kin = runOn(config::PlantKind::Kinematic, "circle_1m", s);
   const TrackingRun mj = runOn(config::PlantKind::Mujoco, "circle_1m", s);
   EXPECT_LT(kin.metrics.max_cross_track, 0.005);

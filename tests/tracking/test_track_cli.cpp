@@ -129,7 +129,8 @@ TEST(TrackCommand, WritesTheRunFolder) {
     std::getline(tj, th);
     const std::string state = "t,x,y,yaw,vx,vy,omega,slip,cross_track,heading_error,delta1,delta2,"
                               "delta3,delta4,V1,V2,V3,V4";
-    EXPECT_EQ(mh, state + ",delta_rate1,delta_rate2,delta_rate3,delta_rate4");
+    EXPECT_EQ(mh, state + ",delta_rate1,delta_rate2,delta_rate3,delta_rate4,pose_age,"
+                          "drive_torque1,drive_torque2,drive_torque3,drive_torque4");
     EXPECT_EQ(th.rfind(state + ",slip_speed1", 0), 0u);
   }
   for (const char* k : {"L", "W", "v_max", "mu", "g", "steer_rate_max", "dt"})

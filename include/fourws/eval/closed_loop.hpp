@@ -11,6 +11,7 @@
 #include "fourws/sim/plant.hpp"
 #include "fourws/sim/sensors.hpp"
 #include "fourws/sim/simulator.hpp"
+#include "fourws/eval/fault_injector.hpp"
 #include "fourws/eval/limit_audit.hpp"
 #include "fourws/eval/measured_robot.hpp"
 #include "fourws/tracking/pose_estimator.hpp"
@@ -33,8 +34,12 @@ struct RunOptions {
   PerWheel<double> start_delta{};  ///< default: wheels straight
   /// Give up after this long (s); 0: 2 * duration + 10 s.
   double time_limit = 0.0;
-  /// After Finished, keep sending the stop command until the wheels stand (at most this, s).
+  /// After Finished, keep sending the stop command until the wheels stand (at most this, s);
+  /// after a fault result, keep stepping the tracker (which brakes) until the body stands
+  /// (FaultReport::stopped) or this long.
   double stop_time = 2.0;
+  /// Faults injected into the plant and the sensors at their times (fault_injector.hpp).
+  std::vector<sim::Fault> faults{};
   /// Called after every control step with the run's progress in [0, 1]: the simulated time
   /// over the reference's duration, held below 1 until the run ends, then 1 once. For a
   /// progress display; it must not throw. Empty: not called.
@@ -138,6 +143,8 @@ struct RunOutcome {
 struct TrackingRun {
   std::vector<RunSample> samples;
   RunMetrics metrics;
+  /// The injected faults and the tracker's answer (a detection without a fault: a false alarm).
+  FaultReport fault;
 };
 
 /// The tracker's input at time t from the simulator's state (exact measurements).
@@ -145,7 +152,9 @@ tracking::TrackerInput measuredInput(const sim::SimState& state, double t);
 
 /// Runs `tracker` on `plant` (reset to options.start, or the path's first pose, at rest with
 /// the steering at options.start_delta), seeing it through options.sensors seeded with
-/// options.seed and a tracking::PoseEstimator (options.estimator), until it reports Finished (then stops the robot) or the time limit. The
+/// options.seed and a tracking::PoseEstimator (options.estimator), with options.faults injected,
+/// until it reports Finished (then stops the robot), a fault result (then lets it brake to a
+/// stop) or the time limit. The
 /// plant's own actuators and seed stay as built (options.actuators, internal_dt are not used).
 /// @throws std::invalid_argument for invalid options or config (naming the field).
 TrackingRun runTracking(tracking::Tracker& tracker, const tracking::ReferenceTrajectory& reference,

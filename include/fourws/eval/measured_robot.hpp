@@ -29,10 +29,13 @@ class MeasuredRobot {
                 const tracking::PoseEstimatorOptions& estimator, std::uint64_t seed);
 
   /// The tracker's input at control time t (the plant's own clock accumulates rounding) from
-  /// the plant's true state: the estimated pose, the encoder readings.
+  /// the plant's true state: the estimated pose, the encoder readings; pose_age is t minus the
+  /// newest fix's time.
   const tracking::TrackerInput& measure(const sim::PlantState& truth, double t);
   /// The sensors' readings of the last measure().
   const sim::Measurement& readings() const { return sensors_.last(); }
+  /// The sensors, for their faults (Sensors::setFaults).
+  sim::Sensors& sensors() { return sensors_; }
 
  private:
   sim::Sensors sensors_;

@@ -36,6 +36,7 @@ struct SoakOptions {
   /// a step (a relocalisation) and otherwise decays 1 % a step; pose noise N(0, pose_noise) m
   /// and rad every step; steering-rate noise N(0, rate_noise) rad/s. With nan_probability a step
   /// one measured value is NaN: the tracker must answer ErrorInvalidInput with a finite command.
+  /// The tracker's fault detection is off (TrackerConfig::faults): these are faults by design.
   double jump_probability = 0.01, jump_sigma = 0.05, jump_yaw_sigma = 0.05;
   double pose_noise = 0.002, rate_noise = 0.02, nan_probability = 1e-4;
   /// Heap in use is first sampled after this many episodes (Ipopt's and the allocator's

@@ -91,6 +91,12 @@ class MujocoPlant final : public Plant {
   void step(const PerWheel<double>& delta_cmd, const PerWheel<double>& V_cmd,
             double control_dt) override;
   const PlantState& state() const override;
+  /// A stuck steering: the servo's setpoint holds the hinge angle of the call (rate 0). A lost
+  /// drive: the drive actuator's torque is 0 and the spin joint undamped, so the wheel rolls
+  /// freely. friction_scale: of the floor's and the tyres' sliding friction (and of
+  /// mu_ground in the contacts' utilization).
+  void setFaults(const PlantFaults& faults) override;
+  const PlantFaults& faults() const override;
   std::string_view name() const override { return "mujoco"; }
 
   const Dynamics& dynamics() const;

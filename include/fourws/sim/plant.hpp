@@ -4,6 +4,7 @@
 /// Simulator (KinematicPlant: exact, fast, the controller's own model) and the MuJoCo rigid-body
 /// plant (MujocoPlant: mass, tyres on a floor, servos; mujoco_plant.hpp).
 
+#include <limits>
 #include <memory>
 #include <string_view>
 
@@ -12,6 +13,7 @@
 #include "fourws/maneuver.hpp"
 #include "fourws/pose.hpp"
 #include "fourws/sim/actuators.hpp"
+#include "fourws/sim/faults.hpp"
 #include "fourws/sim/simulator.hpp"
 
 namespace fourws::sim {
@@ -40,6 +42,12 @@ struct PlantState {
   Twist twist;                   ///< body-frame twist of the body origin
   PerWheel<WheelState> wheels;   ///< actual steering angle, steering rate, ground speed V_i
   PerWheel<WheelContact> contact;
+  /// Torque each drive motor applies to its wheel, N m (what a motor driver reports as its
+  /// current); NaN where the plant has no forces (the kinematic plant).
+  PerWheel<double> drive_torque{kNaN, kNaN, kNaN, kNaN};
+
+ private:
+  static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// A drivable 4WS4WD robot. Commands are the maneuver algorithm's (delta_i, V_i); each plant
@@ -69,6 +77,15 @@ class Plant {
   void step(const WheelCommands& cmd, double control_dt) { step(cmd.delta, cmd.V, control_dt); }
 
   virtual const PlantState& state() const = 0;
+
+  /// Actuator and ground faults from now on, for test rigs (faults.hpp), replacing the previous
+  /// ones (PlantFaults{} clears them; so does reset()). A steering that sticks holds the actual
+  /// angle it has at the call that sets it.
+  /// @throws std::invalid_argument naming the field: friction_scale outside (0, 1], or a fault
+  ///   the plant cannot model (the kinematic plant has no friction); the faults are unchanged.
+  virtual void setFaults(const PlantFaults& faults) = 0;
+  virtual const PlantFaults& faults() const = 0;
+
   /// "kinematic", "mujoco".
   virtual std::string_view name() const = 0;
 
@@ -93,6 +110,9 @@ class KinematicPlant final : public Plant {
   void step(const PerWheel<double>& delta_cmd, const PerWheel<double>& V_cmd,
             double control_dt) override;
   const PlantState& state() const override { return state_; }
+  /// Simulator::setFaults.
+  void setFaults(const PlantFaults& faults) override { sim_.setFaults(faults); }
+  const PlantFaults& faults() const override { return sim_.faults(); }
   std::string_view name() const override { return "kinematic"; }
 
   const Simulator& simulator() const { return sim_; }

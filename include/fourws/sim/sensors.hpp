@@ -19,6 +19,7 @@
 #include "fourws/geometry.hpp"
 #include "fourws/icr.hpp"
 #include "fourws/pose.hpp"
+#include "fourws/sim/faults.hpp"
 #include "fourws/sim/plant.hpp"
 #include "fourws/sim/random.hpp"
 
@@ -58,6 +59,9 @@ struct Measurement {
   PerWheel<double> delta{};       ///< steering encoder readings, rad
   PerWheel<double> delta_rate{};  ///< rad/s, from consecutive readings
   PerWheel<double> V{};           ///< wheel speed readings, m/s
+  /// Drive torque readings (the motor drivers' current), N m: the plant's, exact; NaN where
+  /// the plant has none.
+  PerWheel<double> drive_torque{};
   Twist odometry;                 ///< least-squares twist of the readings
   double odometry_residual = 0.0; ///< its residual, m/s (twistFromWheels)
 };
@@ -78,6 +82,12 @@ class Sensors {
   const SensorOptions& options() const { return options_; }
   const Measurement& last() const { return m_; }
 
+  /// Localisation faults from the next measure() on (faults.hpp), replacing the previous ones;
+  /// reset() clears them. During a dropout no fix is taken, so the newest fix stays the last
+  /// one before it (a dropout before the first fix still lets that one through).
+  void setFaults(const SensorFaults& faults) { faults_ = faults; }
+  const SensorFaults& faults() const { return faults_; }
+
  private:
   struct Entry {
     double t;
@@ -91,6 +101,7 @@ class Sensors {
   Random rng_;
   std::vector<Entry> history_;
   Measurement m_;
+  SensorFaults faults_;
   bool first_ = true;
 };
 

@@ -4,12 +4,14 @@
 
 #include <cstdint>
 
+#include "fourws/forward.hpp"
 #include "fourws/geometry.hpp"
 #include "fourws/icr.hpp"
 #include "fourws/maneuver.hpp"
 #include "fourws/pose.hpp"
 #include "fourws/sim/actuator_model.hpp"
 #include "fourws/sim/actuators.hpp"
+#include "fourws/sim/faults.hpp"
 
 namespace fourws::sim {
 
@@ -65,7 +67,22 @@ class Simulator {
   /// Effective constant steering bias of each wheel (steer_bias plus the drawn part), rad.
   const PerWheel<double>& steeringBias() const { return actuators_.steeringBias(); }
 
+  /// Actuator faults from now on (faults.hpp): a stuck steering holds the actual angle it has
+  /// now; a wheel without drive rolls freely: it constrains the body only across its heading
+  /// and its speed is the body's velocity at its contact point along it.
+  /// @throws std::invalid_argument for friction_scale != 1 (no friction in this model).
+  void setFaults(const PlantFaults& faults);
+  const PlantFaults& faults() const { return faults_; }
+
  private:
+  /// The body twist of the actual wheel states when some drives are lost (least squares of
+  /// the driven wheels' velocities and every wheel's lateral constraint); sets the free
+  /// wheels' speeds and the residual.
+  TwistEstimate freeWheelTwist();
+  bool anyDriveLost() const;
+
+  PlantFaults faults_;
+  PerWheel<double> stuck_delta_{};
   RobotGeometry geom_;
   Actuators actuators_;  // validates the model and draws the biases first
   SimulatorOptions opt_;

@@ -80,4 +80,11 @@ WheelCommands holdOnInvalidInput(const TrackerConfig& config, const PerWheel<dou
                                  const PerWheel<double>& measured_delta,
                                  const PerWheel<double>& prev_rate);
 
+/// The command that stops a robot after a fault: the steering held as holdOnInvalidInput
+/// holds it, the wheel speeds prev_V scaled down by one factor (the ICR kept) so that none
+/// changes by more than drive_accel_max dt.
+WheelCommands brakeCommand(const TrackerConfig& config, const PerWheel<double>& prev_delta,
+                           const PerWheel<double>& prev_V, const PerWheel<double>& measured_delta,
+                           const PerWheel<double>& prev_rate);
+
 }  // namespace fourws::tracking

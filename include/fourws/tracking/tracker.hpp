@@ -15,12 +15,15 @@
 ///   }
 /// @endcode
 
+#include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "fourws/icr.hpp"
 #include "fourws/maneuver.hpp"
 #include "fourws/pose.hpp"
+#include "fourws/tracking/fault_monitor.hpp"
 #include "fourws/tracking/reference_trajectory.hpp"
 #include "fourws/tracking/tracker_config.hpp"
 
@@ -32,7 +35,15 @@ enum class TrackerStatus {
   FallbackShifted,    ///< the solver failed; the previous plan's next step was used
   FallbackGeometric,  ///< the solver failed; the current ICR kept, speed reduced
   ErrorInvalidInput,  ///< non-finite input: a stop command holding the steering angles
+  /// A fault (fault_monitor.hpp) stopped the run: from the step that found it on, every step
+  /// brakes the robot to a stop within the limits holding the steering, until reset().
+  ErrorDiverged,      ///< the pose left the reference path beyond the configured bounds
+  ErrorActuator,      ///< a wheel's angle or speed stopped following its commands
+  ErrorLocalization,  ///< the pose stopped arriving (stale fix) or jumped
 };
+
+/// ErrorDiverged, ErrorActuator, ErrorLocalization.
+bool isFaultStatus(TrackerStatus r);
 
 const char* toString(TrackerStatus r);
 
@@ -53,6 +64,15 @@ struct TrackerInput {
   /// within the optimizing tracker's horizon (a wheel turning one way cannot reverse at once).
   PerWheel<double> delta_rate{};
   PerWheel<double> V{};           ///< actual wheel speeds, m/s
+  /// s, >= 0: how old the newest absolute fix (localisation) in `pose` is; the pose is dead
+  /// reckoned since. 0 when the pose is fresh or the robot has no such notion.
+  double pose_age = 0.0;
+  /// Torque of each drive motor, N m (from its current), for the dead-drive check; NaN: not
+  /// measured (the check is skipped).
+  PerWheel<double> drive_torque{kNotMeasured, kNotMeasured, kNotMeasured, kNotMeasured};
+
+ private:
+  static constexpr double kNotMeasured = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// The command for the next control period and diagnostics.
@@ -104,8 +124,13 @@ class Tracker {
   void reset();
   virtual std::string name() const = 0;
   const TrackerStats& stats() const { return stats_; }
+  /// The fault that stopped the tracker (cause None while there is none).
+  const FaultDiagnosis& fault() const { return fault_; }
 
  protected:
+  /// Every implementation calls this with its config and reference, at construction and from
+  /// setReference(): the fault monitor watches that path (config.faults).
+  void monitorPath(const TrackerConfig& config, const ReferenceTrajectory& reference);
   /// step() without the timing and the previous command (which step() fills in).
   virtual TrackerStatus update(const TrackerInput& in, TrackerOutput& out) = 0;
   /// reset() of the implementation's own state.
@@ -113,7 +138,15 @@ class Tracker {
   TrackerStats stats_;
 
  private:
-  WheelCommands last_{};
+  /// The command after a fault: the steering held (its previous rate braked at
+  /// steer_accel_max), all wheel speeds scaled down together at drive_accel_max.
+  void brake(const TrackerInput& in, TrackerOutput& out);
+
+  WheelCommands last_{}, before_last_{};
+  long commands_ = 0;  ///< step() calls since construction or reset()
+  std::optional<TrackerConfig> config_;
+  std::optional<FaultMonitor> monitor_;
+  FaultDiagnosis fault_;
 };
 
 /// IpoptRBeta: the Ipopt tracker optimizing in (R, beta_R) directly (IcrChart::RadiusAzimuth),

@@ -5,6 +5,7 @@
 #include "fourws/angles.hpp"
 #include "fourws/geometry.hpp"
 #include "fourws/limits.hpp"
+#include "fourws/tracking/fault_detection.hpp"
 
 namespace fourws::tracking {
 
@@ -104,6 +105,8 @@ struct TrackerConfig {
   double finish_position_tolerance = 0.01;
   double finish_heading_tolerance = degToRad(1.0);
   double finish_timeout = 1.0;
+  /// When a tracker stops the robot for a fault (fault_monitor.hpp).
+  FaultDetectionSettings faults{};
   /// @throws std::invalid_argument naming the field and value.
   void validate() const;
 };
