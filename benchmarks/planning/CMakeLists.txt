@@ -16,3 +16,8 @@ target_link_libraries(fourws-plan-quality PRIVATE fourws::planning fourws_warnin
 # fourws-bench-map-scale: load + checker preparation per cell at 1, 4 and 16 M cells.
 add_executable(fourws-bench-map-scale bench_map_scale.cpp)
 target_link_libraries(fourws-bench-map-scale PRIVATE fourws::planning benchmark::benchmark fourws_warnings)
+
+# fourws-motion-breakdown: where one scenario's reference time goes (legs, dwells, speed caps).
+add_executable(fourws-motion-breakdown motion_breakdown.cpp)
+target_compile_definitions(fourws-motion-breakdown PRIVATE FOURWS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(fourws-motion-breakdown PRIVATE fourws::plan_and_track fourws_warnings)

@@ -9,6 +9,7 @@
 #include "arrays.hpp"
 #include "bindings.hpp"
 #include "fourws/maps/map_loader.hpp"
+#include "fourws/plan_and_track/plan_and_track.hpp"
 #include "fourws/planning/path_planner.hpp"
 #include "robot_arg.hpp"
 
@@ -28,6 +29,7 @@ struct PyPlanner {
   std::shared_ptr<const maps::OccupancyGrid> grid;  // outlives the planner that checks on it
   std::shared_ptr<const planning::PathPlanner> planner;
   maps::Footprint footprint = maps::Footprint::paperRobot();
+  RobotConfig robot = RobotConfig::paper();  // headings and refinement for its wheels
 };
 
 PyPlanner makePlanner(const py::object& map_yaml, const py::object& robot) {
@@ -35,6 +37,7 @@ PyPlanner makePlanner(const py::object& map_yaml, const py::object& robot) {
   const RobotConfig config = robotArg(robot);
   PyPlanner p;
   p.footprint = config.footprint;
+  p.robot = config;
   py::gil_scoped_release release;
   p.grid = std::make_shared<const maps::OccupancyGrid>(maps::loadMap(path));
   p.planner = std::make_shared<const planning::PathPlanner>(*p.grid, config.footprint);
@@ -54,10 +57,12 @@ PlanOutcome planOn(const PyPlanner& p, const py::object& start, const py::object
     throw std::invalid_argument("seed = " + std::to_string(seed) + ": must be in [1, 2^32 - 1]");
   rq.seed = static_cast<std::uint32_t>(seed);
   if (planner) rq.planner = planning::parsePlannerType(*planner);
+  rq.geometry = p.robot.geometry;
+  rq.limits = p.robot.limits;
   PlanOutcome out;
   out.footprint = p.footprint;
   py::gil_scoped_release release;
-  out.result = p.planner->plan(rq);
+  out.result = planForRobot(*p.planner, rq, p.robot.trackerConfig());  // as fourws plan does
   return out;
 }
 

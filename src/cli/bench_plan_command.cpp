@@ -73,8 +73,7 @@ std::vector<MotionRow> runMotion(const std::vector<maps::Scenario>& chosen, cons
       rq.heading = mode;
       rq.geometry = robot.geometry;
       rq.limits = robot.limits;
-      planning::PlanResult r = planner.plan(rq);
-      keepFasterHeadings(r, tc);  // as fourws plan and the demo do
+      const planning::PlanResult r = planForRobot(planner, rq, tc);  // as fourws plan and the demo do
       MotionRow row;
       row.scenario = sc.name;
       row.seed = rq.seed;

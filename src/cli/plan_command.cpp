@@ -104,8 +104,7 @@ int runPlan(const PlanArgs& a) {
   opts.unknown_is_free = a.unknown_free;
   const maps::OccupancyGrid grid = maps::loadMap(a.map);  // MapError is an invalid_argument: exit 2
   const planning::PathPlanner planner(grid, footprint, opts);
-  planning::PlanResult r = planner.plan(rq);
-  keepFasterHeadings(r, robot.trackerConfig(), &planner.checker());  // auto: the sooner arrival
+  const planning::PlanResult r = planForRobot(planner, rq, robot.trackerConfig());
 
   const bool have_path = !r.path.empty();
   if (have_path) {
@@ -145,6 +144,7 @@ int runPlan(const PlanArgs& a) {
         {"heading", r.heading},
         {"corners_smoothed", r.corners_smoothed},
         {"heading_time", r.heading_time},
+        {"refine_time", r.refine_time},
         {"footprint", {{"length", footprint.length()}, {"width", footprint.width()}, {"margin", footprint.margin()}}},
         {"motion_inflation", planner.motionInflation()},
         {"motion", a.reeds_shepp ? "reeds_shepp" : "omnidirectional"},

@@ -1,12 +1,15 @@
 #include "fourws/plan_and_track/plan_and_track.hpp"
 
 #include <algorithm>
+#include <chrono>
+#include <sstream>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <utility>
 
 #include "fourws/maps/map_loader.hpp"
+#include "fourws/plan_and_track/path_refinement.hpp"
 
 namespace fourws {
 
@@ -47,6 +50,52 @@ void keepFasterHeadings(planning::PlanResult& plan, const tracking::TrackerConfi
   }
 }
 
+planning::PlanResult planForRobot(const planning::PathPlanner& planner, const planning::PlanRequest& request,
+                                  const tracking::TrackerConfig& config, std::stop_token cancel,
+                                  double refine_share) {
+  if (!(refine_share >= 0.0 && refine_share <= 0.9)) {
+    std::ostringstream os;
+    os << "refine_share = " << refine_share << ": must be within [0, 0.9]";
+    throw std::invalid_argument(os.str());
+  }
+  const bool refine = request.heading == planning::HeadingMode::Auto &&
+                      request.motion == planning::MotionModel::Omnidirectional && refine_share > 0.0;
+  const auto t0 = std::chrono::steady_clock::now();
+  planning::PlanRequest rq = request;
+  if (refine) rq.time_budget = (1.0 - refine_share) * request.time_budget;
+  planning::PlanResult r = planner.plan(rq, cancel);
+  keepFasterHeadings(r, config, &planner.checker());
+  if (!refine || !r.solved() || r.path.size() < 3 || cancel.stop_requested()) return r;
+  const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  const double left = request.time_budget - elapsed();
+  if (!(left > 0.0)) return r;
+  RefineOptions ro;
+  ro.time_limit = left;
+  ro.max_evaluations = 3000;  // on short paths the cap ends it first: the same path for a seed
+  ro.seed = request.seed;
+  ro.step = planner.motionStep();
+  ro.spacing = request.interpolation_spacing;
+  ro.cancel = cancel;
+  const double t_refine = elapsed();
+  RefineResult rr = refinePath(r.path, config, planner.planningChecker(), ro);
+  r.refine_time = elapsed() - t_refine;
+  if (rr.accepted > 0 && rr.objective_after < rr.objective_before) {
+    r.path = std::move(rr.path);
+    r.heading = planning::toString(planning::HeadingMode::Auto);
+    double length = 0.0;
+    for (std::size_t k = 1; k < r.path.size(); ++k)
+      length += std::hypot(r.path[k].x - r.path[k - 1].x, r.path[k].y - r.path[k - 1].y);
+    r.length = length;
+    if (std::isfinite(r.min_clearance)) {
+      double c = std::numeric_limits<double>::infinity();
+      for (const Pose2& p : r.path) c = std::min(c, planner.checker().clearance(p));
+      r.min_clearance = c;
+    }
+  }
+  r.total_time += r.refine_time;
+  return r;
+}
+
 PlanAndTrack::PlanAndTrack(RobotConfig robot, maps::OccupancyGrid map,
                            maps::CollisionOptions collision)
     : robot_(std::move(robot)),
@@ -65,9 +114,7 @@ planning::PlanResult PlanAndTrack::plan(const planning::PlanRequest& request,
   planning::PlanRequest rq = request;  // headings are chosen for this robot's wheels
   rq.geometry = robot_.geometry;
   rq.limits = robot_.limits;
-  planning::PlanResult r = planner_->plan(rq, std::move(cancel));
-  keepFasterHeadings(r, robot_.trackerConfig(), &planner_->checker());
-  return r;
+  return planForRobot(*planner_, rq, robot_.trackerConfig(), std::move(cancel));
 }
 
 ReferenceResult PlanAndTrack::reference(const std::vector<Pose2>& path) const {

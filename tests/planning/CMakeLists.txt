@@ -17,6 +17,7 @@ target_link_libraries(fourws_planning_tests PRIVATE fourws::planning GTest::gtes
 # without AddressSanitizer.
 # The timed reference (fourws::tracking) through rounded corners.
 add_executable(fourws_smoothed_reference_tests test_smoothed_reference.cpp)
+target_include_directories(fourws_smoothed_reference_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(fourws_smoothed_reference_tests PRIVATE fourws::planning fourws::tracking GTest::gtest_main fourws_warnings)
 gtest_discover_tests(fourws_smoothed_reference_tests DISCOVERY_TIMEOUT 60)
 
@@ -30,3 +31,10 @@ if(TARGET fourws)
   add_test(NAME plan_cli.goal_in_wall COMMAND sh -c "\"$0\" plan --map \"$1\" --start 1.5,1.5,0 --goal 0.05,5,0 --out /dev/null; test $? -eq 2" $<TARGET_FILE:fourws> ${PROJECT_SOURCE_DIR}/maps/open_field.yaml)
   add_test(NAME plan_cli.ok COMMAND sh -c "\"$0\" plan --map \"$1\" --start 1.5,1.5,0 --goal 18,13,90deg --out \"$2\" --json > /dev/null && head -1 \"$2\" | grep -qx 'x,y,yaw'" $<TARGET_FILE:fourws> ${PROJECT_SOURCE_DIR}/maps/open_field.yaml ${CMAKE_CURRENT_BINARY_DIR}/plan_cli_ok.csv)
 endif()
+
+# refinePath and planForRobot (fourws::plan_and_track): free, within the limits, sooner.
+add_executable(fourws_path_refinement_tests test_path_refinement.cpp)
+target_compile_definitions(fourws_path_refinement_tests PRIVATE FOURWS_PROJECT_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps")
+target_include_directories(fourws_path_refinement_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(fourws_path_refinement_tests PRIVATE fourws::plan_and_track GTest::gtest_main fourws_warnings)
+gtest_discover_tests(fourws_path_refinement_tests DISCOVERY_TIMEOUT 60)

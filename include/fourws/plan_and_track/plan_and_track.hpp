@@ -95,6 +95,18 @@ struct ReferenceResult {
 void keepFasterHeadings(planning::PlanResult& plan, const tracking::TrackerConfig& config,
                         const maps::FootprintChecker* body = nullptr);
 
+/// How `fourws plan`, the demo and PlanAndTrack::plan plan for a robot. With heading Auto
+/// (omnidirectional): `planner` plans with the first 1 - refine_share of the budget (the
+/// heading search included), keepFasterHeadings() picks its profile or the planner's headings,
+/// and refinePath() (path_refinement.hpp) improves that one against the timed reference for
+/// `config` until the budget ends (or 3000 timed references: then the same path for a seed
+/// and a deterministic planner), every change re-checked with planner.planningChecker();
+/// PlanResult::refine_time says how long. Other modes: plan() and keepFasterHeadings() only.
+/// @throws std::invalid_argument for a malformed request or refine_share outside [0, 0.9].
+planning::PlanResult planForRobot(const planning::PathPlanner& planner, const planning::PlanRequest& request,
+                                  const tracking::TrackerConfig& config, std::stop_token cancel = {},
+                                  double refine_share = 0.25);
+
 class PlanAndTrack {
  public:
   /// @throws std::invalid_argument from robot.validate().
@@ -109,7 +121,7 @@ class PlanAndTrack {
   const planning::PathPlanner& planner() const { return *planner_; }
 
   /// Plans request.start -> request.goal for the robot's footprint, the headings for its
-  /// wheels (PlanRequest::heading; with auto, keepFasterHeadings()). Requesting a stop through
+  /// wheels (PlanRequest::heading; with auto, planForRobot()). Requesting a stop through
   /// `cancel` ends planning promptly with PlanStatus::Cancelled.
   /// @throws std::invalid_argument only for a malformed request (PathPlanner::plan).
   planning::PlanResult plan(const planning::PlanRequest& request,

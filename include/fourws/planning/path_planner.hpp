@@ -42,12 +42,11 @@ struct PlanRequest {
   double interpolation_spacing = 0.05;  ///< m between output poses (also bounds rotation), > 0
   bool compute_clearance = true;        ///< fill PlanResult::min_clearance (exact, slower)
   /// Omnidirectional only: how the output's headings are chosen after the positions are
-  /// planned (heading_profile.hpp). Free (default): the planner's own. Auto falls back to them
-  /// where no free profile is found; Tangent and Fixed fail the plan instead. Auto is not the
-  /// default yet: on maze_corners its profile crabs with every wheel at the steering range's
-  /// end, where the tracker cannot correct (docs/planning.md: 19 mm RMS, 119 mm max against
-  /// 1.9 / 39 mm with Free, kinematic plant).
-  HeadingMode heading = HeadingMode::Free;
+  /// planned (heading_profile.hpp). Auto (default): the heading search, falling back to the
+  /// planner's own where no free profile is found (fourws::planForRobot then refines the
+  /// result against the timed reference, keeping the wheels off the steering range's ends);
+  /// Free: the planner's own; Tangent and Fixed fail the plan where they do not fit.
+  HeadingMode heading = HeadingMode::Auto;
   /// With a heading mode other than Free: round the position path's corners into arcs first
   /// (smoothCorners), falling back to the corners where no free heading profile fits the arcs.
   bool smooth_corners = true;

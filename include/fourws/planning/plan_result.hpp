@@ -48,6 +48,8 @@ struct PlanResult {
   /// caller that times both (PlanAndTrack keeps whichever arrives sooner); else empty.
   std::vector<Pose2> planner_path;
   double heading_time = 0.0;   ///< seconds in corner smoothing and the heading profile
+  /// Seconds in fourws::planForRobot's refinement against the timed reference (0 without).
+  double refine_time = 0.0;
 
   bool solved() const { return status == PlanStatus::Exact; }
 };

@@ -1,0 +1,59 @@
+#pragma once
+/// @file path_refinement.hpp
+/// A planned path improved with the timed reference as the judge: local changes of the
+/// headings and rounded corners, each kept only when it is collision-free and the reference
+/// arrives sooner (or keeps the wheels farther from the steering range's ends).
+
+#include <cstdint>
+#include <limits>
+#include <stop_token>
+#include <vector>
+
+#include "fourws/angles.hpp"
+#include "fourws/maps/footprint_checker.hpp"
+#include "fourws/pose.hpp"
+#include "fourws/tracking/tracker_config.hpp"
+
+namespace fourws {
+
+struct RefineOptions {
+  /// rad >= 0: a wheel closer than this to an end of the steering range it may command
+  /// ([commandMin, commandMax]) costs extra time, so the tracker keeps angle to correct with.
+  double range_margin = degToRad(10.0);
+  /// >= 0: at the range's end a segment costs (1 + weight) times its driving time at v_max
+  /// (linear in the depth into the margin).
+  double margin_weight = 1.0;
+  /// s, > 0 (+inf: only max_evaluations limits it).
+  double time_limit = std::numeric_limits<double>::infinity();
+  int max_evaluations = 4000;  ///< >= 1, timed references built
+  std::uint32_t seed = 1;      ///< of the move generator (deterministic for a seed and no time limit)
+  /// m, > 0: the motions are re-checked at this step (PathPlanner::motionStep()).
+  double step = 0.05;
+  /// m, > 0: largest distance between consecutive output positions; a change that rotates
+  /// the body by more than spacing / r_c between two poses is not tried.
+  double spacing = 0.05;
+  std::stop_token cancel;  ///< a stop requested ends the search at once (the best so far kept)
+};
+
+struct RefineResult {
+  std::vector<Pose2> path;
+  double objective_before = 0.0, objective_after = 0.0;  ///< duration + margin cost, s
+  double duration_before = 0.0, duration_after = 0.0;    ///< the reference's, s
+  int evaluations = 0, accepted = 0;
+};
+
+/// The objective refinePath() minimises: the reference's duration plus the range-margin cost
+/// (+inf when the path cannot be timed).
+double refineObjective(const std::vector<Pose2>& path, const tracking::TrackerConfig& config,
+                       const RefineOptions& options, double* duration = nullptr);
+
+/// Local search from `path` (first and last pose fixed): smooth bumps added to the headings of
+/// a window of poses, and corners blended into quadratic curves, placed at random (half of
+/// them at the reference's stops), each kept when every pose and motion of the changed window
+/// is free for `checker` (posesFree at options.step) and the objective drops. The input path
+/// must be free; the output is then free too, never worse by the objective.
+/// @throws std::invalid_argument naming the option and value, or for fewer than two poses.
+RefineResult refinePath(const std::vector<Pose2>& path, const tracking::TrackerConfig& config,
+                        const maps::FootprintChecker& checker, const RefineOptions& options = {});
+
+}  // namespace fourws

@@ -1,0 +1,304 @@
+#include "fourws/plan_and_track/path_refinement.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <optional>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+#include <unordered_map>
+
+#include "fourws/planning/pose_path_check.hpp"
+#include "fourws/tracking/reference_trajectory.hpp"
+
+namespace fourws {
+namespace {
+
+void validate(const RefineOptions& o) {
+  std::ostringstream os;
+  if (!std::isfinite(o.range_margin) || o.range_margin < 0.0) {
+    os << "range_margin = " << o.range_margin << ": must be finite and >= 0 (rad)";
+  } else if (!std::isfinite(o.margin_weight) || o.margin_weight < 0.0) {
+    os << "margin_weight = " << o.margin_weight << ": must be finite and >= 0";
+  } else if (!(o.time_limit > 0.0)) {
+    os << "time_limit = " << o.time_limit << ": must be > 0 (s)";
+  } else if (o.max_evaluations < 1) {
+    os << "max_evaluations = " << o.max_evaluations << ": must be >= 1";
+  } else if (!std::isfinite(o.step) || !(o.step > 0.0)) {
+    os << "step = " << o.step << ": must be finite and > 0 (m)";
+  } else if (!std::isfinite(o.spacing) || !(o.spacing > 0.0)) {
+    os << "spacing = " << o.spacing << ": must be finite and > 0 (m)";
+  }
+  if (!os.str().empty()) throw std::invalid_argument(os.str());
+}
+
+}  // namespace
+
+namespace {
+
+// The objective of a timed reference: its duration plus the range-margin cost.
+double objectiveOf(const tracking::ReferenceTrajectory* ref, const tracking::TrackerConfig& config,
+                   const RefineOptions& options) {
+  const double T = ref->duration();
+  const double m = options.range_margin;
+  if (!(m > 0.0) || !(options.margin_weight > 0.0)) return T;
+  const RobotGeometry& g = config.geometry;
+  const double lo = config.limits.commandMin() + m, hi = config.limits.commandMax() - m;
+  const double v = std::isfinite(config.limits.v_max) ? config.limits.v_max : 1.0;
+  double cost = 0.0;
+  for (int j = 0; j < ref->segmentCount(); ++j) {
+    const Twist& xi = ref->segmentTwist(j);
+    const auto& branch = ref->legs()[static_cast<std::size_t>(ref->segmentLeg(j))].branch;
+    double ell = 0.0, depth = 0.0;
+    PerWheel<Eigen::Vector2d> u{};
+    for (int i = 0; i < kWheels; ++i) {
+      const Eigen::Vector2d& w = g.wheel(i);
+      u[static_cast<std::size_t>(i)] = Eigen::Vector2d(xi.vx - xi.omega * w.y(), xi.vy + xi.omega * w.x());
+      ell = std::max(ell, u[static_cast<std::size_t>(i)].norm());
+    }
+    for (int i = 0; i < kWheels; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      if (u[k].norm() <= 1e-6 * ell) continue;
+      const double b = branch[k] < 0.0 ? -1.0 : 1.0;
+      const double a = std::atan2(b * u[k].y(), b * u[k].x());
+      depth = std::max(depth, std::min(1.5, std::max({a - hi, lo - a, 0.0}) / m));
+    }
+    cost += options.margin_weight * depth * ell / v;
+  }
+  return T + cost;
+}
+
+std::optional<tracking::ReferenceTrajectory> timed(const std::vector<Pose2>& path,
+                                                   const tracking::TrackerConfig& config) {
+  try {
+    return tracking::ReferenceTrajectory::fromPath(path, config);
+  } catch (const std::invalid_argument&) {
+    return std::nullopt;
+  }
+}
+
+// path[from..to] timed: its objective (+inf when it cannot be timed) and the pose indices
+// (of `path`) where its legs after the first begin.
+struct Section {
+  double objective = std::numeric_limits<double>::infinity();
+  double duration = std::numeric_limits<double>::infinity();
+  std::vector<int> stops;
+};
+Section evaluate(const std::vector<Pose2>& path, int from, int to, const tracking::TrackerConfig& config,
+                 const RefineOptions& options) {
+  Section out;
+  const std::vector<Pose2> part(path.begin() + from, path.begin() + to + 1);
+  const auto ref = timed(part, config);
+  if (!ref) return out;
+  out.duration = ref->duration();
+  out.objective = objectiveOf(&*ref, config, options);
+  std::vector<int> node_pose{from};  // the reference's nodes: consecutive duplicates dropped
+  for (int k = from + 1; k <= to; ++k) {
+    const Pose2& p = path[static_cast<std::size_t>(k)];
+    const Pose2& q = path[static_cast<std::size_t>(node_pose.back())];
+    if (std::hypot(p.x - q.x, p.y - q.y) >= 1e-9 || std::abs(angleDiff(p.yaw, q.yaw)) >= 1e-9) node_pose.push_back(k);
+  }
+  for (std::size_t l = 1; l < ref->legs().size(); ++l)
+    out.stops.push_back(node_pose[static_cast<std::size_t>(ref->legs()[l].first_segment)]);
+  return out;
+}
+
+}  // namespace
+
+double refineObjective(const std::vector<Pose2>& path, const tracking::TrackerConfig& config,
+                       const RefineOptions& options, double* duration) {
+  const auto ref = timed(path, config);
+  if (duration) *duration = ref ? ref->duration() : std::numeric_limits<double>::infinity();
+  return ref ? objectiveOf(&*ref, config, options) : std::numeric_limits<double>::infinity();
+}
+
+RefineResult refinePath(const std::vector<Pose2>& path, const tracking::TrackerConfig& config,
+                        const maps::FootprintChecker& checker, const RefineOptions& o) {
+  validate(o);
+  if (path.size() < 2) throw std::invalid_argument("path: needs at least two poses");
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto late = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > o.time_limit;
+  };
+  RefineResult out;
+  out.path = path;
+  std::vector<Pose2>& P = out.path;
+  const int N = static_cast<int>(P.size()) - 1;
+  // Unwrapped yaws: the bumps are added to these.
+  std::vector<double> yaw(P.size());
+  yaw[0] = P[0].yaw;
+  for (std::size_t k = 1; k < P.size(); ++k) yaw[k] = yaw[k - 1] + angleDiff(P[k].yaw, P[k - 1].yaw);
+  out.objective_before = refineObjective(P, config, o, &out.duration_before);
+  out.duration_after = out.duration_before;
+  out.evaluations = 1;
+  if (!std::isfinite(out.objective_before) || N < 2) {
+    out.objective_after = out.objective_before;
+    return out;
+  }
+  const double rc = checker.footprint().circumscribedRadius();
+  const double max_rot = o.spacing / rc;
+  // Pose indices where the current reference stops (a leg begins): most time is lost there.
+  // A change is judged on the path between the second stops before and after it (the
+  // reference's speed is zero at a stop, so the times of the parts add up), the whole path
+  // near its ends.
+  Section whole = evaluate(P, 0, N, config, o);
+  std::vector<int> stops = whole.stops;
+  std::unordered_map<std::uint64_t, double> before_cache;  // section objectives of the current path
+  // Runs of steps [first, last] with some wheel within the margin of the range's ends (each
+  // wheel's direction folded into [-pi/2, pi/2], the constrained algorithm's angle).
+  std::vector<std::pair<int, int>> near_end;
+  const double lo_m = config.limits.commandMin() + o.range_margin, hi_m = config.limits.commandMax() - o.range_margin;
+  const auto findNearEnd = [&] {
+    near_end.clear();
+    if (!(o.range_margin > 0.0) || !(o.margin_weight > 0.0)) return;
+    for (int k = 1; k <= N; ++k) {
+      const Pose2& a = P[static_cast<std::size_t>(k - 1)];
+      const Pose2& b = P[static_cast<std::size_t>(k)];
+      const double c = std::cos(a.yaw), s = std::sin(a.yaw), dx = b.x - a.x, dy = b.y - a.y;
+      const double vx = c * dx + s * dy, vy = -s * dx + c * dy, w = angleDiff(b.yaw, a.yaw);
+      bool near = false;
+      for (int i = 0; i < kWheels && !near; ++i) {
+        const Eigen::Vector2d& q = config.geometry.wheel(i);
+        const double ux = vx - w * q.y(), uy = vy + w * q.x();
+        if (std::hypot(ux, uy) < 1e-9) continue;
+        double d = std::atan2(uy, ux);
+        if (std::cos(d) < 0.0) d = wrapToPi(d + kPi);
+        near = d > hi_m || d < lo_m;
+      }
+      if (!near) continue;
+      if (!near_end.empty() && near_end.back().second >= k - 2) near_end.back().second = k;
+      else near_end.push_back({k, k});
+    }
+  };
+  findNearEnd();
+  std::mt19937 rng(o.seed);
+  const auto uniform = [&](int a, int b) { return std::uniform_int_distribution<int>(a, b)(rng); };
+  constexpr int kWidths[] = {2, 4, 8, 16, 32, 64};
+  constexpr double kAmplitudes[] = {2.0, 5.0, 10.0, 20.0, 45.0, 90.0};  // deg
+  std::vector<Pose2> trial;
+  std::vector<double> trial_yaw;
+  while (out.evaluations < o.max_evaluations && !late() && !o.cancel.stop_requested()) {
+    int c = uniform(1, N - 1);
+    if (!stops.empty() && uniform(0, 1) == 0) {
+      c = std::clamp(stops[static_cast<std::size_t>(uniform(0, static_cast<int>(stops.size()) - 1))] + uniform(-8, 8), 1,
+                     N - 1);
+    }
+    // 0-3 a heading bump, 4-5 a corner blend, 6-7 headings averaged, 8-9 positions averaged,
+    // 10-12 the headings of a run near the range's ends shifted (ramps of w on either side).
+    const int kind = uniform(0, near_end.empty() ? 9 : 12);
+    const bool blend = kind == 4 || kind == 5;
+    const int w = kWidths[uniform(0, blend ? 3 : 5)];
+    int a = std::max(0, c - w), b = std::min(N, c + w);
+    trial = P;
+    trial_yaw = yaw;
+    bool changed = false;
+    if (kind >= 10) {
+      const auto& run = near_end[static_cast<std::size_t>(uniform(0, static_cast<int>(near_end.size()) - 1))];
+      constexpr double kShifts[] = {8.0, 12.0, 16.0, 24.0, 35.0};  // deg
+      const double amp = degToRad(kShifts[uniform(0, 4)]) * (uniform(0, 1) ? 1.0 : -1.0);
+      const int r0 = run.first - 1, r1 = run.second;  // the run's poses
+      a = std::max(0, r0 - w);
+      b = std::min(N, r1 + w);
+      for (int k = std::max(1, a + 1); k <= std::min(N - 1, b - 1); ++k) {
+        const double out = k < r0 ? static_cast<double>(r0 - k) / w : (k > r1 ? static_cast<double>(k - r1) / w : 0.0);
+        trial_yaw[static_cast<std::size_t>(k)] += amp * 0.5 * (1.0 + std::cos(kPi * std::min(1.0, out)));
+        trial[static_cast<std::size_t>(k)].yaw = wrapToPi(trial_yaw[static_cast<std::size_t>(k)]);
+      }
+      changed = true;
+    } else if (blend) {
+      // The corner at c blended into the quadratic curve from P[a] over P[c] to P[b].
+      const Eigen::Vector2d A(P[a].x, P[a].y), V(P[c].x, P[c].y), B(P[b].x, P[b].y);
+      for (int k = a + 1; k < b; ++k) {
+        const double t = static_cast<double>(k - a) / (b - a);
+        const Eigen::Vector2d q = (1 - t) * (1 - t) * A + 2 * t * (1 - t) * V + t * t * B;
+        changed = changed || std::hypot(q.x() - P[k].x, q.y() - P[k].y) > 1e-6;
+        trial[static_cast<std::size_t>(k)].x = q.x();
+        trial[static_cast<std::size_t>(k)].y = q.y();
+      }
+    } else if (kind >= 6) {
+      // A moving average over +-h of the window's headings (kind 6-7) or positions (8-9).
+      const int h = std::max(1, w / 4);
+      for (int k = std::max(1, a + 1); k <= std::min(N - 1, b - 1); ++k) {
+        double sy = 0.0, sx = 0.0, sp = 0.0;
+        int n = 0;
+        for (int q = std::max(0, k - h); q <= std::min(N, k + h); ++q, ++n) {
+          sy += yaw[static_cast<std::size_t>(q)];
+          sx += P[static_cast<std::size_t>(q)].x;
+          sp += P[static_cast<std::size_t>(q)].y;
+        }
+        auto& t = trial[static_cast<std::size_t>(k)];
+        if (kind <= 7) {
+          trial_yaw[static_cast<std::size_t>(k)] = sy / n;
+          t.yaw = wrapToPi(sy / n);
+        } else {
+          t.x = sx / n;
+          t.y = sp / n;
+        }
+      }
+      changed = true;
+    } else {
+      const double amp = degToRad(kAmplitudes[uniform(0, 5)]) * (uniform(0, 1) ? 1.0 : -1.0);
+      for (int k = std::max(1, c - w + 1); k <= std::min(N - 1, c + w - 1); ++k) {
+        trial_yaw[static_cast<std::size_t>(k)] += amp * 0.5 * (1.0 + std::cos(kPi * (k - c) / w));
+        trial[static_cast<std::size_t>(k)].yaw = wrapToPi(trial_yaw[static_cast<std::size_t>(k)]);
+      }
+      changed = true;
+    }
+    if (!changed) continue;
+    // Spacing and rotation per step no larger than the output allows (or than before).
+    bool fits = true;
+    for (int k = std::max(1, a); k <= std::min(N, b + 1) && fits; ++k) {
+      const auto i = static_cast<std::size_t>(k);
+      const double d = std::hypot(trial[i].x - trial[i - 1].x, trial[i].y - trial[i - 1].y);
+      const double r = std::abs(trial_yaw[i] - trial_yaw[i - 1]);
+      fits = (d <= o.spacing + 1e-9 || d <= std::hypot(P[i].x - P[i - 1].x, P[i].y - P[i - 1].y) + 1e-12) &&
+             (r <= max_rot + 1e-9 || r <= std::abs(yaw[i] - yaw[i - 1]) + 1e-12);
+    }
+    if (!fits) continue;
+    const std::vector<Pose2> window(trial.begin() + std::max(0, a - 1), trial.begin() + std::min(N, b + 1) + 1);
+    if (!planning::posesFree(checker, window, o.step)) continue;
+    // The stops around the window, two on each side where there are.
+    int from = 0, to = N;
+    {
+      const auto it = std::lower_bound(stops.begin(), stops.end(), a - 1);
+      if (it - stops.begin() >= 2) from = *(it - 2);
+      const auto jt = std::upper_bound(stops.begin(), stops.end(), b + 1);
+      if (stops.end() - jt >= 2) to = *(jt + 1);
+    }
+    const auto key = (static_cast<std::uint64_t>(from) << 32) | static_cast<std::uint64_t>(to);
+    auto hit = before_cache.find(key);
+    if (hit == before_cache.end()) hit = before_cache.emplace(key, evaluate(P, from, to, config, o).objective).first;
+    const double before = hit->second;
+    const Section after = evaluate(trial, from, to, config, o);
+    ++out.evaluations;
+    if (!(after.objective < before - 1e-6)) continue;
+    before_cache.clear();
+    P.swap(trial);
+    yaw.swap(trial_yaw);
+    ++out.accepted;
+    // The stops inside the section are the new ones.
+    std::vector<int> merged;
+    for (int q : stops)
+      if (q <= from) merged.push_back(q);
+    merged.insert(merged.end(), after.stops.begin(), after.stops.end());
+    for (int q : stops)
+      if (q >= to) merged.push_back(q);
+    stops.swap(merged);
+    findNearEnd();
+  }
+  // The sum of the parts' changes is checked on the whole path: never worse than the input.
+  const Section final_eval = evaluate(P, 0, N, config, o);
+  ++out.evaluations;
+  if (!(final_eval.objective <= out.objective_before)) {
+    out.path = path;
+    out.objective_after = out.objective_before;
+    out.duration_after = out.duration_before;
+    return out;
+  }
+  out.objective_after = final_eval.objective;
+  out.duration_after = final_eval.duration;
+  return out;
+}
+
+}  // namespace fourws

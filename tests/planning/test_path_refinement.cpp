@@ -1,0 +1,169 @@
+// refinePath (path_refinement.hpp) and planForRobot: the refined path stays collision-free by a
+// brute-force rectangle test (no code shared with FootprintChecker), keeps its ends, arrives
+// sooner, keeps the wheels off the steering range's ends where it can, and its reference never
+// breaks a limit by the independent audit of reference_audit.hpp.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "fourws/plan_and_track/path_refinement.hpp"
+#include "fourws/plan_and_track/plan_and_track.hpp"
+#include "planning/planning_test_util.hpp"
+#include "planning/reference_audit.hpp"
+
+namespace fourws {
+namespace {
+
+using planning::test::audit;
+using planning::test::expectWithinLimits;
+using planning::test::posesFreeBruteForce;
+
+// The warehouse demo problem with the planner's own headings (seeded, first solution).
+std::vector<Pose2> warehousePlan(const planning::PathPlanner& planner) {
+  planning::PlanRequest rq;
+  rq.start = {4.0, 3.35, 0.0};
+  rq.goal = {20.0, 10.95, kPi};
+  rq.planner = planning::PlannerType::RRTConnect;
+  rq.heading = planning::HeadingMode::Free;
+  rq.seed = 3;
+  rq.time_budget = 10.0;
+  const planning::PlanResult r = planner.plan(rq);
+  EXPECT_TRUE(r.solved()) << r.message;
+  return r.path;
+}
+
+TEST(PathRefinement, WarehousePathArrivesSoonerFreeAndWithinTheLimits) {
+  const maps::OccupancyGrid grid = planning::test::projectMap("warehouse");
+  const maps::Footprint fp = maps::Footprint::paperRobot();
+  const planning::PathPlanner planner(grid, fp);
+  const std::vector<Pose2> path = warehousePlan(planner);
+  ASSERT_GE(path.size(), 3u);
+  const tracking::TrackerConfig cfg;
+  RefineOptions o;
+  o.max_evaluations = 1500;  // no time limit: deterministic
+  o.step = planner.motionStep();
+  const RefineResult r = refinePath(path, cfg, planner.planningChecker(), o);
+  EXPECT_GT(r.accepted, 0);
+  EXPECT_LT(r.objective_after, r.objective_before);
+  EXPECT_LT(r.duration_after, r.duration_before - 1.0);  // seconds sooner
+  EXPECT_NEAR(r.duration_after, tracking::ReferenceTrajectory::fromPath(r.path, cfg).duration(), 1e-9);
+  ASSERT_GE(r.path.size(), 2u);
+  EXPECT_EQ(r.path.front().x, path.front().x);
+  EXPECT_EQ(r.path.front().yaw, path.front().yaw);
+  EXPECT_EQ(r.path.back().x, path.back().x);
+  EXPECT_EQ(r.path.back().y, path.back().y);
+  EXPECT_EQ(r.path.back().yaw, path.back().yaw);
+  EXPECT_TRUE(posesFreeBruteForce(grid, fp, r.path));
+  for (std::size_t k = 1; k < r.path.size(); ++k) {
+    const double d = std::hypot(r.path[k].x - r.path[k - 1].x, r.path[k].y - r.path[k - 1].y);
+    EXPECT_LE(d, o.spacing + 1e-9) << "pose " << k;
+  }
+  expectWithinLimits(audit(tracking::ReferenceTrajectory::fromPath(r.path, cfg), cfg), "refined warehouse path");
+  // Deterministic for a seed without a time limit.
+  const RefineResult again = refinePath(path, cfg, planner.planningChecker(), o);
+  ASSERT_EQ(again.path.size(), r.path.size());
+  for (std::size_t k = 0; k < r.path.size(); ++k) {
+    EXPECT_EQ(again.path[k].x, r.path[k].x);
+    EXPECT_EQ(again.path[k].yaw, r.path[k].yaw);
+  }
+}
+
+// Largest share of the path length driven with some wheel within `margin` of +-pi/2, from the
+// poses' relative motion (each wheel's velocity direction folded into [-pi/2, pi/2]).
+double shareNearRangeEnd(const std::vector<Pose2>& path, const RobotGeometry& g, double margin) {
+  double near = 0.0, total = 0.0;
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    const double c = std::cos(path[k - 1].yaw), s = std::sin(path[k - 1].yaw);
+    const double dx = path[k].x - path[k - 1].x, dy = path[k].y - path[k - 1].y;
+    const double vx = c * dx + s * dy, vy = -s * dx + c * dy, w = angleDiff(path[k].yaw, path[k - 1].yaw);
+    const double len = std::hypot(dx, dy);
+    total += len;
+    bool any = false;
+    for (int i = 0; i < kWheels; ++i) {
+      const Eigen::Vector2d& P = g.wheel(i);
+      const double ux = vx - w * P.y(), uy = vy + w * P.x();
+      if (std::hypot(ux, uy) < 1e-9) continue;
+      double d = std::atan2(uy, ux);
+      if (std::cos(d) < 0.0) d = wrapToPi(d + kPi);
+      any = any || std::abs(d) > 0.5 * kPi - margin;
+    }
+    if (any) near += len;
+  }
+  return total > 0.0 ? near / total : 0.0;
+}
+
+// A crab sideways along +y at heading 0 puts every wheel at +-90 deg, the range's end; in the
+// open the refinement turns the body so that the wheels keep a margin, within the limits.
+TEST(PathRefinement, KeepsTheWheelsOffTheSteeringRangesEnds) {
+  const int n = 200;
+  const maps::OccupancyGrid grid(n, n, 0.05, {0.0, 0.0}, std::vector<std::int8_t>(static_cast<std::size_t>(n * n), 0));
+  const maps::FootprintChecker checker(grid, maps::Footprint::paperRobot().inflated(0.025));
+  std::vector<Pose2> path;
+  for (int k = 0; k <= 120; ++k) path.push_back({5.0, 2.0 + 0.05 * k, 0.0});
+  const tracking::TrackerConfig cfg;
+  RefineOptions o;
+  o.max_evaluations = 3000;
+  const double before = shareNearRangeEnd(path, cfg.geometry, o.range_margin);
+  EXPECT_GT(before, 0.99);
+  const RefineResult r = refinePath(path, cfg, checker, o);
+  EXPECT_LT(r.objective_after, r.objective_before);
+  EXPECT_LT(shareNearRangeEnd(r.path, cfg.geometry, o.range_margin), 0.5 * before);
+  EXPECT_TRUE(posesFreeBruteForce(grid, maps::Footprint::paperRobot(), r.path));
+  expectWithinLimits(audit(tracking::ReferenceTrajectory::fromPath(r.path, cfg), cfg), "crab turned off the range end");
+  // Without the margin cost the duration alone decides, and the crab is already fastest.
+  RefineOptions plain = o;
+  plain.margin_weight = 0.0;
+  const RefineResult p = refinePath(path, cfg, checker, plain);
+  EXPECT_LE(p.duration_after, p.duration_before);
+}
+
+TEST(PathRefinement, RejectsBadOptionsNamingThem) {
+  const int n = 40;
+  const maps::OccupancyGrid grid(n, n, 0.05, {0.0, 0.0}, std::vector<std::int8_t>(static_cast<std::size_t>(n * n), 0));
+  const maps::FootprintChecker checker(grid, maps::Footprint::paperRobot());
+  const std::vector<Pose2> path{{1.0, 1.0, 0.0}, {1.05, 1.0, 0.0}};
+  const tracking::TrackerConfig cfg;
+  const auto message = [&](RefineOptions o) {
+    try {
+      refinePath(path, cfg, checker, o);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  RefineOptions o;
+  o.range_margin = -0.1;
+  EXPECT_NE(message(o).find("range_margin = -0.1"), std::string::npos);
+  o = {};
+  o.max_evaluations = 0;
+  EXPECT_NE(message(o).find("max_evaluations = 0"), std::string::npos);
+  o = {};
+  o.spacing = 0.0;
+  EXPECT_NE(message(o).find("spacing = 0"), std::string::npos);
+  EXPECT_THROW(refinePath({path[0]}, cfg, checker, {}), std::invalid_argument);
+}
+
+// planForRobot with heading auto refines within the budget; with free it does not.
+TEST(PathRefinement, PlanForRobotRefinesOnlyAuto) {
+  const maps::OccupancyGrid grid = planning::test::projectMap("warehouse");
+  const maps::Footprint fp = maps::Footprint::paperRobot();
+  const planning::PathPlanner planner(grid, fp);
+  planning::PlanRequest rq;
+  rq.start = {4.0, 3.35, 0.0};
+  rq.goal = {20.0, 10.95, kPi};
+  rq.time_budget = 1.0;
+  const tracking::TrackerConfig cfg;
+  const planning::PlanResult a = planForRobot(planner, rq, cfg);
+  ASSERT_TRUE(a.solved()) << a.message;
+  EXPECT_GT(a.refine_time, 0.0);
+  EXPECT_TRUE(posesFreeBruteForce(grid, fp, a.path));
+  rq.heading = planning::HeadingMode::Free;
+  const planning::PlanResult f = planForRobot(planner, rq, cfg);
+  ASSERT_TRUE(f.solved()) << f.message;
+  EXPECT_EQ(f.refine_time, 0.0);
+  EXPECT_EQ(f.heading, "free");
+  EXPECT_THROW(planForRobot(planner, rq, cfg, {}, 1.5), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace fourws
