@@ -46,6 +46,9 @@ double objectiveOf(const tracking::ReferenceTrajectory* ref, const tracking::Tra
   const RobotGeometry& g = config.geometry;
   const double lo = config.limits.commandMin() + m, hi = config.limits.commandMax() - m;
   const double v = std::isfinite(config.limits.v_max) ? config.limits.v_max : 1.0;
+  // Angles within +-inner are inside [lo, hi] without an atan2.
+  const double inner = std::max(0.0, std::min(std::abs(lo), std::abs(hi)));
+  const double inner_cos = lo < 0.0 && hi > 0.0 ? std::cos(std::min(inner, kPi)) : 2.0;
   double cost = 0.0;
   for (int j = 0; j < ref->segmentCount(); ++j) {
     const Twist& xi = ref->segmentTwist(j);
@@ -59,8 +62,10 @@ double objectiveOf(const tracking::ReferenceTrajectory* ref, const tracking::Tra
     }
     for (int i = 0; i < kWheels; ++i) {
       const auto k = static_cast<std::size_t>(i);
-      if (u[k].norm() <= 1e-6 * ell) continue;
+      const double n = u[k].norm();
+      if (n <= 1e-6 * ell) continue;
       const double b = branch[k] < 0.0 ? -1.0 : 1.0;
+      if (b * u[k].x() >= n * inner_cos) continue;  // within [-inner, inner], inside [lo, hi]
       const double a = std::atan2(b * u[k].y(), b * u[k].x());
       depth = std::max(depth, std::min(1.5, std::max({a - hi, lo - a, 0.0}) / m));
     }
@@ -184,7 +189,7 @@ RefineResult refinePath(const std::vector<Pose2>& path, const tracking::TrackerC
       c = std::clamp(stops[static_cast<std::size_t>(uniform(0, static_cast<int>(stops.size()) - 1))] + uniform(-8, 8), 1,
                      N - 1);
     }
-    // 0-3 a heading bump, 4-5 a corner blend, 6-7 headings averaged, 8-9 positions averaged,
+    // 0-3 a heading bump, 4 a corner blend, 5 a shortcut, 6-7 headings averaged, 8-9 positions averaged,
     // 10-12 the headings of a run near the range's ends shifted (ramps of w on either side).
     const int kind = uniform(0, near_end.empty() ? 9 : 12);
     const bool blend = kind == 4 || kind == 5;
@@ -211,7 +216,9 @@ RefineResult refinePath(const std::vector<Pose2>& path, const tracking::TrackerC
       const Eigen::Vector2d A(P[a].x, P[a].y), V(P[c].x, P[c].y), B(P[b].x, P[b].y);
       for (int k = a + 1; k < b; ++k) {
         const double t = static_cast<double>(k - a) / (b - a);
-        const Eigen::Vector2d q = (1 - t) * (1 - t) * A + 2 * t * (1 - t) * V + t * t * B;
+        // kind 5: the straight shortcut from P[a] to P[b] instead.
+        const Eigen::Vector2d q = kind == 5 ? Eigen::Vector2d((1 - t) * A + t * B)
+                                            : Eigen::Vector2d((1 - t) * (1 - t) * A + 2 * t * (1 - t) * V + t * t * B);
         changed = changed || std::hypot(q.x() - P[k].x, q.y() - P[k].y) > 1e-6;
         trial[static_cast<std::size_t>(k)].x = q.x();
         trial[static_cast<std::size_t>(k)].y = q.y();

@@ -1,6 +1,7 @@
 #include "fourws/tracking/reference_trajectory.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -146,15 +147,21 @@ ReferenceTrajectory ReferenceTrajectory::build(const std::vector<Pose2>& poses,
     return (a > hi + hyst || a < lo - hyst) && (out_flip == 0.0 || out_flip + hyst < out);
   };
   const double singular = 1e-9;
+  // Each wheel's angle on either branch, per segment: [0] rolling along its velocity, [1] against.
+  std::vector<PerWheel<std::array<double, 2>>> branch_angle(M);
+  for (std::size_t j = 0; j < M; ++j)
+    for (std::size_t k = 0; k < kWheels; ++k) {
+      const Eigen::Vector2d& v = wdir[j][k];
+      branch_angle[j][k] = {std::atan2(v.y(), v.x()), std::atan2(-v.y(), -v.x())};
+    }
+  const auto angleOn = [&](std::size_t j, std::size_t k, double b) { return branch_angle[j][k][b < 0.0 ? 1 : 0]; };
   // Segments from j on (at most 400) that wheel k drives on branch b without wanting a flip.
   const auto branchRun = [&](const std::vector<PerWheel<Eigen::Vector2d>>& dirs, std::size_t j, std::size_t k,
                              double b) {
     std::size_t n = 0;
     for (std::size_t q = j; q < M && n < 400; ++q, ++n) {
-      const Eigen::Vector2d v = b * dirs[q][k];
-      if (v.norm() <= singular * ref.segments_[q].ell) continue;
-      const Eigen::Vector2d w = -v;
-      if (wantsFlip(std::atan2(v.y(), v.x()), std::atan2(w.y(), w.x()))) break;
+      if (dirs[q][k].norm() <= singular * ref.segments_[q].ell) continue;
+      if (wantsFlip(angleOn(q, k, b), angleOn(q, k, -b))) break;
     }
     return n;
   };
@@ -167,10 +174,7 @@ ReferenceTrajectory ReferenceTrajectory::build(const std::vector<Pose2>& poses,
   std::vector<ReferenceLeg> legs;
   for (std::size_t j = 0; j < M; ++j) {
     const double scale = ref.segments_[j].ell;
-    auto angleIn = [&](int i, double b) {
-      const Eigen::Vector2d v = b * wdir[j][static_cast<std::size_t>(i)];
-      return std::atan2(v.y(), v.x());
-    };
+    auto angleIn = [&](int i, double b) { return angleOn(j, static_cast<std::size_t>(i), b); };
     bool new_leg = (j == 0);
     if (!new_leg) {
       double jump = 0.0;

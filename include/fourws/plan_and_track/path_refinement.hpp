@@ -47,11 +47,15 @@ struct RefineResult {
 double refineObjective(const std::vector<Pose2>& path, const tracking::TrackerConfig& config,
                        const RefineOptions& options, double* duration = nullptr);
 
-/// Local search from `path` (first and last pose fixed): smooth bumps added to the headings of
-/// a window of poses, and corners blended into quadratic curves, placed at random (half of
-/// them at the reference's stops), each kept when every pose and motion of the changed window
-/// is free for `checker` (posesFree at options.step) and the objective drops. The input path
-/// must be free; the output is then free too, never worse by the objective.
+/// Local search from `path` (first and last pose fixed). Moves, each on a window of poses
+/// placed at random (half of them at the reference's stops): a smooth bump added to the
+/// headings; the corner blended into a quadratic curve, or cut straight; headings or positions
+/// averaged; the headings of a stretch with a wheel within range_margin of the range's ends
+/// shifted. A move is kept when every pose and motion of the changed window is free for
+/// `checker` (posesFree at options.step) and the objective of the path between the second
+/// stops before and after it drops (the parts' times add up at stops); the whole path is
+/// re-timed at the end and the input returned if that is not better. The input path must be
+/// free; the output is then free too.
 /// @throws std::invalid_argument naming the option and value, or for fewer than two poses.
 RefineResult refinePath(const std::vector<Pose2>& path, const tracking::TrackerConfig& config,
                         const maps::FootprintChecker& checker, const RefineOptions& options = {});
