@@ -41,6 +41,7 @@ struct BenchPlanArgs {
   std::string robot;
   std::string heading = planning::toString(planning::PlanRequest{}.heading);
   bool motion_only = false;
+  double refine_share = 0.5;
 };
 
 // One default plan per scenario and seed, timed into the reference the trackers follow.
@@ -73,7 +74,7 @@ std::vector<MotionRow> runMotion(const std::vector<maps::Scenario>& chosen, cons
       rq.heading = mode;
       rq.geometry = robot.geometry;
       rq.limits = robot.limits;
-      const planning::PlanResult r = planForRobot(planner, rq, tc);  // as fourws plan and the demo do
+      const planning::PlanResult r = planForRobot(planner, rq, tc, {}, a.refine_share);  // as fourws plan and the demo do
       MotionRow row;
       row.scenario = sc.name;
       row.seed = rq.seed;
@@ -240,6 +241,10 @@ void addBenchPlanCommand(CLI::App& bench, int& exit_code) {
   sub->add_option("--logs", a->logs, "folder for OMPL's benchmark log files")->capture_default_str();
   sub->add_option("--heading", a->heading, "heading mode of the default plans timed into references: auto, tangent, fixed or free")
       ->capture_default_str();
+  sub->add_option("--refine-share", a->refine_share,
+                  "share of the budget for the refinement against the reference (heading auto; 0: none)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 0.9));
   sub->add_flag("--motion-only", a->motion_only, "only the default plans timed into references (no OMPL benchmark)");
   sub->callback([a, &exit_code] { exit_code = runBenchPlan(*a); });
 }

@@ -21,6 +21,8 @@ void validate(const RefineOptions& o) {
     os << "range_margin = " << o.range_margin << ": must be finite and >= 0 (rad)";
   } else if (!std::isfinite(o.margin_weight) || o.margin_weight < 0.0) {
     os << "margin_weight = " << o.margin_weight << ": must be finite and >= 0";
+  } else if (!std::isfinite(o.travel_weight) || o.travel_weight < 0.0) {
+    os << "travel_weight = " << o.travel_weight << ": must be finite and >= 0 (s/rad)";
   } else if (!(o.time_limit > 0.0)) {
     os << "time_limit = " << o.time_limit << ": must be > 0 (s)";
   } else if (o.max_evaluations < 1) {
@@ -42,14 +44,16 @@ double objectiveOf(const tracking::ReferenceTrajectory* ref, const tracking::Tra
                    const RefineOptions& options) {
   const double T = ref->duration();
   const double m = options.range_margin;
-  if (!(m > 0.0) || !(options.margin_weight > 0.0)) return T;
+  const bool margin = m > 0.0 && options.margin_weight > 0.0, travel = options.travel_weight > 0.0;
+  if (!margin && !travel) return T;
   const RobotGeometry& g = config.geometry;
   const double lo = config.limits.commandMin() + m, hi = config.limits.commandMax() - m;
   const double v = std::isfinite(config.limits.v_max) ? config.limits.v_max : 1.0;
   // Angles within +-inner are inside [lo, hi] without an atan2.
   const double inner = std::max(0.0, std::min(std::abs(lo), std::abs(hi)));
   const double inner_cos = lo < 0.0 && hi > 0.0 ? std::cos(std::min(inner, kPi)) : 2.0;
-  double cost = 0.0;
+  double cost = 0.0, turned = 0.0;  // turned: mean steering travel of the wheels within legs, rad
+  PerWheel<Eigen::Vector2d> prev{};
   for (int j = 0; j < ref->segmentCount(); ++j) {
     const Twist& xi = ref->segmentTwist(j);
     const auto& branch = ref->legs()[static_cast<std::size_t>(ref->segmentLeg(j))].branch;
@@ -60,7 +64,18 @@ double objectiveOf(const tracking::ReferenceTrajectory* ref, const tracking::Tra
       u[static_cast<std::size_t>(i)] = Eigen::Vector2d(xi.vx - xi.omega * w.y(), xi.vy + xi.omega * w.x());
       ell = std::max(ell, u[static_cast<std::size_t>(i)].norm());
     }
-    for (int i = 0; i < kWheels; ++i) {
+    for (int i = 0; travel && i < kWheels; ++i) {
+      // The angle between consecutive wheel directions (the same on either branch).
+      const auto k = static_cast<std::size_t>(i);
+      const double n = u[k].norm(), n0 = prev[k].norm();
+      if (n <= 1e-6 * ell) continue;
+      if (n0 > 0.0 && j > 0 && ref->segmentLeg(j) == ref->segmentLeg(j - 1)) {
+        const double cr = prev[k].x() * u[k].y() - prev[k].y() * u[k].x(), dot = prev[k].dot(u[k]);
+        turned += 0.25 * (dot > 0.99 * n * n0 ? std::abs(cr) / (n * n0) : std::abs(std::atan2(cr, dot)));
+      }
+      prev[k] = u[k];
+    }
+    for (int i = 0; margin && i < kWheels; ++i) {
       const auto k = static_cast<std::size_t>(i);
       const double n = u[k].norm();
       if (n <= 1e-6 * ell) continue;
@@ -71,7 +86,7 @@ double objectiveOf(const tracking::ReferenceTrajectory* ref, const tracking::Tra
     }
     cost += options.margin_weight * depth * ell / v;
   }
-  return T + cost;
+  return T + cost + options.travel_weight * turned;
 }
 
 std::optional<tracking::ReferenceTrajectory> timed(const std::vector<Pose2>& path,

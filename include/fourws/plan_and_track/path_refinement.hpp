@@ -23,6 +23,10 @@ struct RefineOptions {
   /// >= 0: at the range's end a segment costs (1 + weight) times its driving time at v_max
   /// (linear in the depth into the margin).
   double margin_weight = 1.0;
+  /// s/rad >= 0: cost of the wheels' mean steering travel within legs, so that the headings
+  /// do not wiggle (the reference would allow it, slowing for the steering rate, but the
+  /// tracker is left no rate to correct with).
+  double travel_weight = 0.2;
   /// s, > 0 (+inf: only max_evaluations limits it).
   double time_limit = std::numeric_limits<double>::infinity();
   int max_evaluations = 4000;  ///< >= 1, timed references built
@@ -37,13 +41,13 @@ struct RefineOptions {
 
 struct RefineResult {
   std::vector<Pose2> path;
-  double objective_before = 0.0, objective_after = 0.0;  ///< duration + margin cost, s
+  double objective_before = 0.0, objective_after = 0.0;  ///< duration + margin and travel costs, s
   double duration_before = 0.0, duration_after = 0.0;    ///< the reference's, s
   int evaluations = 0, accepted = 0;
 };
 
-/// The objective refinePath() minimises: the reference's duration plus the range-margin cost
-/// (+inf when the path cannot be timed).
+/// The objective refinePath() minimises: the reference's duration plus the range-margin and
+/// steering-travel costs (+inf when the path cannot be timed).
 double refineObjective(const std::vector<Pose2>& path, const tracking::TrackerConfig& config,
                        const RefineOptions& options, double* duration = nullptr);
 

@@ -105,7 +105,7 @@ void keepFasterHeadings(planning::PlanResult& plan, const tracking::TrackerConfi
 /// @throws std::invalid_argument for a malformed request or refine_share outside [0, 0.9].
 planning::PlanResult planForRobot(const planning::PathPlanner& planner, const planning::PlanRequest& request,
                                   const tracking::TrackerConfig& config, std::stop_token cancel = {},
-                                  double refine_share = 0.25);
+                                  double refine_share = 0.5);
 
 class PlanAndTrack {
  public:
