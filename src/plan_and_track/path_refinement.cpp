@@ -192,6 +192,7 @@ RefineResult refinePath(const std::vector<Pose2>& path, const tracking::TrackerC
     }
   };
   findNearEnd();
+  const int keep_end = std::min(20, N / 5);
   std::mt19937 rng(o.seed);
   const auto uniform = [&](int a, int b) { return std::uniform_int_distribution<int>(a, b)(rng); };
   constexpr int kWidths[] = {2, 4, 8, 16, 32, 64};
@@ -267,7 +268,10 @@ RefineResult refinePath(const std::vector<Pose2>& path, const tracking::TrackerC
       }
       changed = true;
     }
-    if (!changed) continue;
+    // The last poses as planned (up to 1 m at 5 cm): the goal is approached as the plan does,
+    // so the tracker settles the goal heading (a refined approach turning with the wheels at
+    // the range's end left maze_corners 1.04 deg off, outside the 1 deg finish tolerance).
+    if (!changed || b > N - keep_end) continue;
     // Spacing and rotation per step no larger than the output allows (or than before).
     bool fits = true;
     for (int k = std::max(1, a); k <= std::min(N, b + 1) && fits; ++k) {

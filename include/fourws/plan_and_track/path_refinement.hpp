@@ -51,7 +51,7 @@ struct RefineResult {
 double refineObjective(const std::vector<Pose2>& path, const tracking::TrackerConfig& config,
                        const RefineOptions& options, double* duration = nullptr);
 
-/// Local search from `path` (first and last pose fixed). Moves, each on a window of poses
+/// Local search from `path` (the first pose and the last min(20, n / 5) poses fixed). Moves, each on a window of poses
 /// placed at random (half of them at the reference's stops): a smooth bump added to the
 /// headings; the corner blended into a quadratic curve, or cut straight; headings or positions
 /// averaged; the headings of a stretch with a wheel within range_margin of the range's ends
