@@ -1,12 +1,15 @@
 // Ipopt behind the StepSolver interface. Ipopt 3.11 is not thread-safe (two solves at once
 // crash inside MUMPS, toolchain.md): every Ipopt call of the process holds ipoptMutex().
 #include <algorithm>
+#include <array>
 #include <mutex>
 #include <vector>
 
 #include <IpIpoptApplication.hpp>
+#include <IpIpoptData.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
+#include <IpUtils.hpp>
 
 #include "step_solver.hpp"
 
@@ -90,7 +93,7 @@ class StepTnlp : public Ipopt::TNLP {
 
 class IpoptStepSolver final : public StepSolver {
  public:
-  explicit IpoptStepSolver(const SolverSettings& s) {
+  explicit IpoptStepSolver(const SolverSettings& s) : max_cpu_time_(s.max_cpu_time) {
     std::lock_guard<std::mutex> lock(ipoptMutex());
     app_ = IpoptApplicationFactory();
     auto opt = app_->Options();
@@ -130,6 +133,10 @@ class IpoptStepSolver final : public StepSolver {
       opt->SetNumericValue("acceptable_constr_viol_tol", 1e-7);
       opt->SetNumericValue("acceptable_tol", 1e-3);
       opt->SetNumericValue("acceptable_compl_inf_tol", 1e-5);
+      // No forced iterative refinement: MUMPS's direct solve meets Ipopt's residual test on
+      // this program, and each extra back-solve cost 16 % of a step's instructions (callgrind,
+      // circle_1m, N = 10: 7.58e9 -> 6.34e9 instructions with ReOptimizeTNLP, same iterations).
+      opt->SetIntegerValue("min_refinement_steps", 0);
     }
     ok_ = app_->Initialize("") == Ipopt::Solve_Succeeded;  // "": never read ./ipopt.opt
     tnlp_ = new StepTnlp();
@@ -145,12 +152,15 @@ class IpoptStepSolver final : public StepSolver {
     if (!ok_) return out;
     const int n = problem.variables(), m = problem.constraints();
     StepTnlp& t = *tnlp_;
-    if (static_cast<int>(t.x.size()) != n || static_cast<int>(t.lambda.size()) != m) {
+    const std::array<int, 4> shape{n, m, problem.jacobianNonzeros(), problem.hessianNonzeros()};
+    if (shape != shape_) {
+      shape_ = shape;
       t.x.assign(static_cast<std::size_t>(n), 0.0);
       t.z_l.assign(static_cast<std::size_t>(n), 0.0);
       t.z_u.assign(static_cast<std::size_t>(n), 0.0);
       t.lambda.assign(static_cast<std::size_t>(m), 0.0);
       t.warm = false;
+      reusable_ = false;
     }
     std::copy(x, x + n, t.x.begin());
     t.problem = &problem;
@@ -161,9 +171,19 @@ class IpoptStepSolver final : public StepSolver {
     opt->SetNumericValue("mu_init", t.warm ? 1e-6 : 0.1);
     Ipopt::ApplicationReturnStatus st;
     try {
-      // (ReOptimizeTNLP would skip some set-up, but Ipopt 3.11 then counts max_cpu_time from the
-      // first solve and stops at once: measured, not used.)
-      st = app_->OptimizeTNLP(tnlp_);
+      // Every program of one solver has the same structure: after the first solve,
+      // ReOptimizeTNLP keeps Ipopt's data structures (measured with callgrind on circle_1m,
+      // N = 10: about 3 % of the instructions; MUMPS still analyses the matrix every solve, 20 %,
+      // and its factorisations and back-solves are 55 %). Ipopt 3.11 then counts max_cpu_time
+      // from the first solve of its data, so the budget is moved on by the CPU time used since.
+      if (reusable_) {
+        const double used = Ipopt::CpuTime() - app_->IpoptDataObject()->cpu_time_start();
+        opt->SetNumericValue("max_cpu_time", used + max_cpu_time_);
+        st = app_->ReOptimizeTNLP(tnlp_);
+      } else {
+        opt->SetNumericValue("max_cpu_time", max_cpu_time_);
+        st = app_->OptimizeTNLP(tnlp_);
+      }
     } catch (...) {
       st = Ipopt::NonIpopt_Exception_Thrown;
     }
@@ -172,6 +192,7 @@ class IpoptStepSolver final : public StepSolver {
     if (Ipopt::IsValid(app_->Statistics())) out.iterations = app_->Statistics()->IterationCount();
     if (t.finalized) std::copy(t.x.begin(), t.x.begin() + n, x);
     t.warm = out.converged && t.finalized;
+    reusable_ = t.finalized;
     t.problem = nullptr;
     return out;
   }
@@ -182,7 +203,10 @@ class IpoptStepSolver final : public StepSolver {
  private:
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;
   Ipopt::SmartPtr<StepTnlp> tnlp_;
+  double max_cpu_time_;
   bool ok_ = false;
+  bool reusable_ = false;
+  std::array<int, 4> shape_{};  ///< variables, constraints, Jacobian and Hessian entries  ///< ReOptimizeTNLP may be used (a solve of this structure ran)
 };
 
 }  // namespace

@@ -287,3 +287,38 @@ TEST(HorizonProblem, FirstStepViolationSeesOnlyStepZero) {
   x[7] = 0.1;  // step 0 outside its arc (and off its wheel's line, beyond rate and accel)
   EXPECT_GE(p.firstStepViolation(x.data()), 0.08);
 }
+
+// A solver re-solves programs of one structure with ReOptimizeTNLP (ipopt_step_solver.cpp): it
+// must read each program's own bounds, targets and start, and keep honouring its CPU-time
+// budget, so that its second solve equals a fresh solver's on the same program.
+TEST(HorizonSolvers, IpoptReusedOnANewProgramSolvesItAsAFreshSolver) {
+  SolverSettings s;
+  s.max_iterations = 200;
+  s.max_cpu_time = 0.1;  // less than the solves below take together, more than one
+  const int N = 10;
+  const HorizonData first = turningCase(N);
+  HorizonData second = turningCase(N);
+  for (std::size_t i = 0; i < kWheels; ++i) {  // other steering arcs and a sharper turn
+    second.first_lo[i] = 0.01;
+    second.first_hi[i] = 0.03;
+  }
+  for (int k = 0; k < N; ++k) {
+    StepTarget& tg = second.target[static_cast<std::size_t>(k)];
+    tg.y *= 1.5;
+    tg.yaw *= 1.5;
+  }
+  const HorizonProblem p1(first), p2(second);
+  auto reused = makeIpoptStepSolver(s);
+  auto fresh = makeIpoptStepSolver(s);
+  for (int round = 0; round < 60; ++round) {  // more CPU time than one budget
+    std::vector<double> x = straightStart(first);
+    ASSERT_TRUE(reused->solve(p1, x.data()).converged) << round;
+  }
+  reused->forgetWarmStart();  // both start cold from the same point
+  std::vector<double> xr = straightStart(second), xf = xr;
+  EXPECT_TRUE(reused->solve(p2, xr.data()).converged);
+  EXPECT_TRUE(fresh->solve(p2, xf.data()).converged);
+  EXPECT_LE(p2.maxViolation(xr.data()), 1e-7);
+  for (std::size_t j = 0; j < xr.size(); ++j) EXPECT_NEAR(xr[j], xf[j], 1e-9) << j;
+  EXPECT_GE(xr[7], 0.01 - 1e-9);  // step 0 in the second program's arcs
+}
