@@ -22,6 +22,43 @@ constexpr double kDriveSlack = 1e-5;
 constexpr double kArcInset = 1e-6;
 constexpr double kNoBound = 1e19;
 
+// A cold start (no plan: the first step, after a re-steer or a geometric fallback) at the
+// reference's speed along each step's direction, ramped from the previous command's wheel
+// speeds within the drive acceleration and capped by v_max, poses propagated. From rest at
+// every step (the warm start's s = 0) Ipopt took 12-25 iterations on corner_90, point_turn_go
+// and u_turn (kinematic plant, ideal sensors), one of them at the iteration limit.
+void coldSpeeds(const detail::HorizonData& d, double* x) {
+  const int V = detail::kHorizonVars;
+  double num = 0.0, den = 0.0, nmax = 1e-9;
+  for (std::size_t i = 0; i < kWheels; ++i) {
+    const Eigen::Vector2d& P = d.wheel[i];
+    const double cw = x[2] / d.p;
+    const double n = std::hypot(x[0] - cw * P.y(), x[1] + cw * P.x());
+    num += d.branch[i] * d.V_prev[i] * n;
+    den += n * n;
+  }
+  double s_prev = den > 1e-12 ? num / den : 0.0;
+  for (int k = 0; k < d.steps; ++k) {
+    double* xk = x + V * k;
+    const Eigen::Vector3d c(xk[0], xk[1], xk[2]);
+    nmax = 1e-9;
+    for (std::size_t i = 0; i < kWheels; ++i) {
+      const Eigen::Vector2d& P = d.wheel[i];
+      const double cw = c.z() / d.p;
+      nmax = std::max(nmax, std::hypot(c.x() - cw * P.y(), c.y() + cw * P.x()));
+    }
+    const detail::StepTarget& tg = d.target[static_cast<std::size_t>(k)];
+    const double c2 = c.squaredNorm();
+    const double s_ref = c2 > 1e-12 ? tg.twist.dot(c) / c2 : 0.0;
+    const double ds = 0.9 * d.drive_accel * d.h[static_cast<std::size_t>(k)] / nmax;
+    const double s_cap = 0.99 * d.v_max / nmax;
+    const double sk = std::clamp(std::clamp(s_ref, s_prev - ds, s_prev + ds), -s_cap, s_cap);
+    xk[3] = sk;
+    s_prev = sk;
+  }
+  detail::propagatePoses(d, x);
+}
+
 }  // namespace
 
 TrackerStatus OptimizingTracker::trackHorizon(const TrackerInput& in, double tau,
@@ -31,6 +68,7 @@ TrackerStatus OptimizingTracker::trackHorizon(const TrackerInput& in, double tau
   setUpHorizon(in);
   warmStartHorizon(H.x.data());
   setTargets(in, tau, d.steps, d.h.data(), d.plane.data(), d.target.data());
+  if (!H.plan_valid) coldSpeeds(d, H.x.data());
   std::copy(H.x.begin(), H.x.end(), H.start.begin());
   const detail::HorizonProblem problem(d);
   out.solver_ran = true;

@@ -137,6 +137,11 @@ class IpoptStepSolver final : public StepSolver {
       // this program, and each extra back-solve cost 16 % of a step's instructions (callgrind,
       // circle_1m, N = 10: 7.58e9 -> 6.34e9 instructions with ReOptimizeTNLP, same iterations).
       opt->SetIntegerValue("min_refinement_steps", 0);
+      // Its cold starts (horizon_tracking.cpp: at the reference's speed) are close to the
+      // solution: measured on corner_90, point_turn_go and u_turn (kinematic, ideal sensors),
+      // mu_init 1e-3 instead of 0.1 takes their largest iteration counts from 11-12 to 8-10
+      // (1e-4 and 1e-5: no better).
+      cold_mu_ = 1e-3;
     }
     ok_ = app_->Initialize("") == Ipopt::Solve_Succeeded;  // "": never read ./ipopt.opt
     tnlp_ = new StepTnlp();
@@ -168,7 +173,7 @@ class IpoptStepSolver final : public StepSolver {
     std::lock_guard<std::mutex> lock(ipoptMutex());
     auto opt = app_->Options();
     opt->SetStringValue("warm_start_init_point", t.warm ? "yes" : "no");
-    opt->SetNumericValue("mu_init", t.warm ? 1e-6 : 0.1);
+    opt->SetNumericValue("mu_init", t.warm ? 1e-6 : cold_mu_);
     Ipopt::ApplicationReturnStatus st;
     try {
       // Every program of one solver has the same structure: after the first solve,
@@ -204,6 +209,7 @@ class IpoptStepSolver final : public StepSolver {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;
   Ipopt::SmartPtr<StepTnlp> tnlp_;
   double max_cpu_time_;
+  double cold_mu_ = 0.1;  ///< mu_init without a warm start
   bool ok_ = false;
   bool reusable_ = false;
   std::array<int, 4> shape_{};  ///< variables, constraints, Jacobian and Hessian entries  ///< ReOptimizeTNLP may be used (a solve of this structure ran)

@@ -22,10 +22,7 @@ TrackerConfig horizonConfig(int steps) {
   TrackerConfig c;
   c.solver.horizon_steps = steps;
   c.solver.max_cpu_time = 60.0;
-  // The horizon program was built and measured with the switching-curve recovery (exact
-  // measurements here); with the default 0.1 s time constant corner_90 takes one fallback.
-  c.recovery_time_constant = 0.0;
-  return c;
+  return c;  // the default recovery (0.1 s time constant), as bench track runs it
 }
 
 TrackingRun runSuitePath(TrackerKind kind, const std::string& name, const TrackerConfig& c) {
