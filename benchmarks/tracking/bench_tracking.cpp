@@ -84,10 +84,29 @@ void BM_IpoptHorizonStep(benchmark::State& s) {
 void BM_NloptHorizonStep(benchmark::State& s) {
   trackerStep(s, TrackerKind::Nlopt, "circle_1m", horizonConfig(static_cast<int>(s.range(0))));
 }
-BENCHMARK(BM_IpoptHorizonStep)->Arg(5)->Arg(10)->Arg(25)->Arg(50)->Iterations(300)
+// N = 11 (1.02 s) is the horizon bench track compares (--horizon-steps 0,11).
+BENCHMARK(BM_IpoptHorizonStep)->Arg(5)->Arg(10)->Arg(11)->Arg(25)->Arg(50)->Iterations(300)
     ->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_NloptHorizonStep)->Arg(5)->Arg(10)->Iterations(300)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_NloptHorizonStep)->Arg(5)->Arg(10)->Arg(11)->Iterations(300)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_NloptHorizonStep)->Arg(25)->Arg(50)->Iterations(40)->Unit(benchmark::kMicrosecond);
+
+// NLopt's alternative to the dense receding horizon: the short (condensed) program stretched
+// to about 1 s, 3 steps of 0.02, 0.5 and 0.5 s (docs/metrics.md).
+TrackerConfig stretchedConfig() {
+  TrackerConfig c;
+  c.solver.horizon = 3;
+  c.solver.horizon_step = 0.5;
+  c.solver.max_cpu_time = 30.0;
+  return c;
+}
+void BM_NloptStretchedStep_Circle(benchmark::State& s) {
+  trackerStep(s, TrackerKind::Nlopt, "circle_1m", stretchedConfig());
+}
+void BM_NloptStretchedStep_SCurve(benchmark::State& s) {
+  trackerStep(s, TrackerKind::Nlopt, "s_curve_heading", stretchedConfig());
+}
+BENCHMARK(BM_NloptStretchedStep_Circle)->Iterations(300)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_NloptStretchedStep_SCurve)->Iterations(300)->Unit(benchmark::kMicrosecond);
 
 void BM_IpoptStep_Circle(benchmark::State& s) { trackerStep(s, TrackerKind::Ipopt, "circle_1m"); }
 void BM_NloptStep_Circle(benchmark::State& s) { trackerStep(s, TrackerKind::Nlopt, "circle_1m"); }
