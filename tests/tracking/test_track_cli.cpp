@@ -210,3 +210,52 @@ TEST(TrackCommand, BadInputIsAUsageError) {
   EXPECT_THROW(runCli({"track", "--path", path, "--sensors", "perfect", "--out", "x"}),
                CLI::ValidationError);
 }
+
+// `--fault`: a pose dropout 1 s into a 3 m line stops the run (exit 1) and summary.json tells
+// the fault, when it was found and where the robot stood; a fault-free run reports none; a bad
+// spec, or slippery on the kinematic plant, is a usage error naming --fault.
+TEST(TrackCommand, FaultStopsTheRunAndIsReported) {
+  const fs::path d = tempDir("fault");
+  std::string csv = "x,y,yaw\n";
+  for (int k = 0; k <= 300; ++k) csv += std::to_string(0.01 * k) + ",0,0\n";
+  const std::string path = write(d / "line.csv", csv);
+  const fs::path out = d / "run";
+  const int code = runCli({"track", "--path", path, "--tracker", "nlopt", "--out", out.string(),
+                           "--no-plot", "--quiet", "--fault", "pose-dropout@1.5"});
+  EXPECT_EQ(code, fourws::cli::kExitFailed);
+  std::ifstream js(out / "summary.json");
+  const nlohmann::json f = nlohmann::json::parse(js)["fault"];
+  EXPECT_EQ(f["kind"], "pose-dropout");
+  EXPECT_DOUBLE_EQ(f["t"].get<double>(), 1.5);
+  EXPECT_EQ(f["result"], "error_localization");
+  EXPECT_EQ(f["check"], "pose_age");
+  EXPECT_GE(f["detected_at"].get<double>(), 1.5);
+  EXPECT_LE(f["stopped_at"].get<double>(), 2.5);
+  EXPECT_LT(f["distance_after"].get<double>(), 0.5);
+  EXPECT_TRUE(f["wheel"].is_null());
+
+  const fs::path clean = d / "clean";
+  EXPECT_EQ(runCli({"track", "--path", path, "--tracker", "nlopt", "--out", clean.string(),
+                    "--no-plot", "--quiet"}),
+            fourws::cli::kExitOk);
+  std::ifstream cj(clean / "summary.json");
+  const nlohmann::json none = nlohmann::json::parse(cj)["fault"];
+  EXPECT_EQ(none["kind"], "none");
+  EXPECT_FALSE(none["detected"].get<bool>());
+
+  for (const char* bad : {"steer-stuck@x", "jam@1", "pose-jump@1:2"}) {
+    try {
+      runCli({"track", "--path", path, "--out", (d / "o").string(), "--no-plot", "--fault", bad});
+      ADD_FAILURE() << bad << ": no error";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("--fault"), std::string::npos) << e.what();
+    }
+  }
+  try {
+    runCli({"track", "--path", path, "--out", (d / "o").string(), "--no-plot", "--plant",
+            "kinematic", "--fault", "slippery@1"});
+    ADD_FAILURE() << "slippery on the kinematic plant: no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("slippery@1"), std::string::npos) << e.what();
+  }
+}
