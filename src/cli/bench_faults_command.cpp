@@ -45,7 +45,7 @@ struct Case {
   std::string path, tracker, fault;  // fault "" = none
   eval::FaultReport report;
   eval::RunMetrics metrics;
-  double max_speed_after = 0.0;      // m/s, true body speed at the fault
+  double speed_at_fault = 0.0;       // m/s, true body speed at the fault
   bool true_alarm = false;  // a fault-free run stopped for a divergence the truth shows too
 };
 
@@ -108,9 +108,11 @@ int runFaults(const FaultsArgs& a) {
       opt.faults.push_back(faultAt(c.fault, a.at * ref.duration()));
     }
     const std::unique_ptr<sim::Plant> plant = makeRunPlant(a.plant, robot, act, a.seed);
-    if (!c.fault.empty() && c.fault.rfind("slippery", 0) == 0 && a.plant.plant != "mujoco") {
+    try {
+      eval::FaultInjector(opt.faults).requireSupported(*plant);
+    } catch (const std::invalid_argument&) {  // slippery on the kinematic plant
       c.report.injected = opt.faults;
-      c.report.result = "skipped (needs mujoco)";
+      c.report.result = "skipped (the plant cannot model it)";
       continue;
     }
     auto tracker = tracking::makeTracker(tracking::parseTrackerKind(c.tracker), config, ref);
@@ -144,7 +146,7 @@ int runFaults(const FaultsArgs& a) {
     if (c.report.t)
       for (const eval::RunSample& s : run.samples)
         if (s.t >= *c.report.t - 1e-9) {
-          c.max_speed_after = std::hypot(s.twist.vx, s.twist.vy);
+          c.speed_at_fault = std::hypot(s.twist.vx, s.twist.vy);
           break;
         }
     bar.update(static_cast<double>(i + 1) / static_cast<double>(cases.size()));
@@ -176,7 +178,7 @@ int runFaults(const FaultsArgs& a) {
       row["path"] = c.path;
       row["tracker"] = c.tracker;
       row["fault_spec"] = c.fault.empty() ? "none" : c.fault;
-      row["speed_at_fault"] = c.max_speed_after;
+      row["speed_at_fault"] = c.speed_at_fault;
       row["true_alarm"] = c.true_alarm;
       row["limit_violations"] = c.metrics.limit_violations;
       row["violations"] = auditJson(c.metrics.audit)["violations"];
@@ -214,7 +216,7 @@ int runFaults(const FaultsArgs& a) {
       const std::string stop = f.stopped && f.t ? std::to_string(f.stopped_at - *f.t).substr(0, 5) : "-";
       std::snprintf(line, sizeof line, "%-15s %-8s %-14s %7s  %5.2f  %-6s  %-5s  %5.2f  %-20s %-17s %4ld  %5.1f  %s\n",
                     c.path.c_str(), c.tracker.c_str(), c.fault.empty() ? "none" : c.fault.c_str(),
-                    f.t ? std::to_string(*f.t).substr(0, 5).c_str() : "-", c.max_speed_after,
+                    f.t ? std::to_string(*f.t).substr(0, 5).c_str() : "-", c.speed_at_fault,
                     detect.c_str(), stop.c_str(), f.distance_after,
                     f.result.empty() ? (f.injected.empty() ? "ok" : "NOT detected") : f.result.c_str(),
                     f.check.c_str(), c.metrics.limit_violations, c.metrics.max_cross_track * 1e3,

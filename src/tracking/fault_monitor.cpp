@@ -193,8 +193,10 @@ FaultCause FaultMonitor::check(const TrackerInput& in, const WheelCommands& prev
     found = trip(FaultCause::Diverged, "wheel_slip", -1, slip_for_, s.slip_time, in.t);
   if (found == FaultCause::None) {
     // Off the path: the distance to its nearest point anywhere (the windowed progress can fall
-    // behind a robot that started off the path); the heading against the progress's point.
-    const double off = std::min(pr.distance, distanceToPath(in.pose));
+    // behind a robot that started off the path; searched only when the window finds none near,
+    // since it can only be nearer); the heading against the progress's point.
+    const double off =
+        pr.distance > s.max_cross_track ? std::min(pr.distance, distanceToPath(in.pose)) : pr.distance;
     if (off > s.max_cross_track)
       found = trip(FaultCause::Diverged, "cross_track", -1, off, s.max_cross_track, in.t);
     else if (pr.distance <= s.max_cross_track &&

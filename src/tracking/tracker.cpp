@@ -42,7 +42,6 @@ bool isFaultStatus(TrackerStatus r) {
 
 void Tracker::monitorPath(const TrackerConfig& config, const ReferenceTrajectory& reference) {
   if (!monitor_) {
-    config_.emplace(config);
     monitor_.emplace(config, reference.nodes());
   } else {
     monitor_->setPath(reference.nodes());
@@ -54,7 +53,7 @@ TrackerStatus Tracker::step(const TrackerInput& in, TrackerOutput& out) {
   out.limited = false;
   out.solver_ran = false;
   TrackerStatus r = TrackerStatus::Working;
-  if (fault_.cause == FaultCause::None && monitor_ && config_->faults.enabled && finiteInput(in)) {
+  if (fault_.cause == FaultCause::None && monitor_ && monitor_->config().faults.enabled && finiteInput(in)) {
     const FaultCause cause = monitor_->check(in, last_);
     if (cause != FaultCause::None) fault_ = monitor_->diagnosis();
   }
@@ -74,7 +73,7 @@ TrackerStatus Tracker::step(const TrackerInput& in, TrackerOutput& out) {
 }
 
 void Tracker::brake(const TrackerInput& in, TrackerOutput& out) {
-  const TrackerConfig& c = *config_;
+  const TrackerConfig& c = monitor_->config();
   PerWheel<double> prev_rate{};
   if (commands_ >= 2)
     for (std::size_t k = 0; k < kWheels; ++k)

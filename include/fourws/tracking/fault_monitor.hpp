@@ -57,6 +57,7 @@ class FaultMonitor {
   /// does not latch (the tracker does). Allocates nothing.
   FaultCause check(const TrackerInput& in, const WheelCommands& previous);
   const FaultDiagnosis& diagnosis() const { return diagnosis_; }
+  const TrackerConfig& config() const { return config_; }
 
  private:
   FaultCause trip(FaultCause cause, const char* check, int wheel, double value, double bound,

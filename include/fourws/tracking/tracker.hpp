@@ -144,8 +144,7 @@ class Tracker {
 
   WheelCommands last_{}, before_last_{};
   long commands_ = 0;  ///< step() calls since construction or reset()
-  std::optional<TrackerConfig> config_;
-  std::optional<FaultMonitor> monitor_;
+  std::optional<FaultMonitor> monitor_;  ///< holds the config it was given
   FaultDiagnosis fault_;
 };
 
