@@ -9,6 +9,7 @@
 #include <memory>
 #include <sstream>
 #include <stdexcept>
+#include <unordered_map>
 
 #include "fourws/planning/pose_path_check.hpp"
 
@@ -98,16 +99,22 @@ int countTurnsInPlace(const std::vector<Pose2>& poses) {
 
 class Search {
  public:
-  Search(const HeadingProblem& p, const maps::FootprintChecker& c, double step)
-      : p_(p), c_(c), step_(step), rc_(c.footprint().circumscribedRadius()) {
+  // `p.positions` are the searched nodes, full[at[k]] for every k.
+  Search(const HeadingProblem& p, const maps::FootprintChecker& c, double step, const std::vector<Vec>& full,
+         const std::vector<std::size_t>& at)
+      : p_(p), c_(c), full_(full), at_(at), step_(step), rc_(c.footprint().circumscribedRadius()) {
     const double d = std::min(2.0 * kPi / 144.0, p.spacing / rc_);
     H_ = static_cast<int>(std::ceil(2.0 * kPi / d - 1e-9));
     dh_ = 2.0 * kPi / H_;
-    // No point of the body moves more than `travel` between two states of the search; grown
-    // by (travel - step) / 2 more than `c`, two free states' footprints cover the motion
-    // between them (a shortcut; otherwise the motion's interior states are checked).
-    const double travel = p.spacing + rc_ * kMaxStep * dh_;
-    wide_ = std::make_unique<maps::FootprintChecker>(c, c.footprint().inflated(0.5 * std::max(0.0, travel - step)));
+    // Between two consecutive real positions (a sub-sampled search has stride of them per
+    // step) no point of the body moves more than `travel`; grown by (travel - step) / 2 more
+    // than `c`, the footprints of the free states at both ends cover the motion between them
+    // at the checker's resolution (a shortcut; otherwise the motion's interior states are
+    // checked).
+    stride_ = at.size() > 1 ? static_cast<int>(at[1] - at[0]) : 1;
+    const double travel = p.spacing / stride_ + rc_ * kMaxStep * dh_ / stride_;
+    const double grow = 0.5 * std::max(0.0, travel - step);
+    wide_ = std::make_unique<maps::FootprintChecker>(c, c.footprint().inflated(grow));
     lo_ = p.limits.commandMin();
     hi_ = p.limits.commandMax();
     const double v = p.limits.v_max, a = p.limits.drive_accel_max;
@@ -118,7 +125,24 @@ class Search {
     turn_cost_ = stop + (steer_finite ? 2.0 * steerTime(0.5 * kPi, rate, acc) : 0.0);
     inv_v_ = std::isfinite(v) ? 1.0 / v : 1.0;
     headings_.resize(static_cast<std::size_t>(H_));
-    for (int j = 0; j < H_; ++j) headings_[static_cast<std::size_t>(j)] = wrapToPi(p.start_yaw + j * dh_);
+    cos_.resize(static_cast<std::size_t>(H_));
+    sin_.resize(static_cast<std::size_t>(H_));
+    for (int j = 0; j < H_; ++j) {
+      const double h = wrapToPi(p.start_yaw + j * dh_);
+      headings_[static_cast<std::size_t>(j)] = h;
+      cos_[static_cast<std::size_t>(j)] = std::cos(h);
+      sin_[static_cast<std::size_t>(j)] = std::sin(h);
+    }
+    // The SE(2) logarithm's factors per rotation step (motion()).
+    for (int dj = -kMaxStep; dj <= kMaxStep; ++dj) {
+      const double th = dj * dh_;
+      double S = 1.0 - th * th / 6.0, C = th * (0.5 - th * th / 24.0);
+      if (std::abs(th) >= 1e-4) {
+        S = std::sin(th) / th;
+        C = (1.0 - std::cos(th)) / th;
+      }
+      arc_[static_cast<std::size_t>(dj + kMaxStep)] = {S, C, S * S + C * C};
+    }
     const double far = rc_ + 1.5 * c.resolution() + p.spacing + 1e-9;
     open_.resize(p.positions.size());
     for (std::size_t k = 0; k < p.positions.size(); ++k)
@@ -158,7 +182,7 @@ class Search {
           const int j2 = mod(j + dj);
           if (!reach_[(k + 1) * static_cast<std::size_t>(H_) + static_cast<std::size_t>(j2)] || !moveFree(k, j, dj))
             continue;
-          Motion mo = motion(a, b, heading(j), dj * dh_);
+          Motion mo = motion(a, b, j, dj);
           for (int m = 0; m < kMasks; ++m) {
             const double c0 = cur[idx(j, m)];
             if (!std::isfinite(c0)) continue;
@@ -276,18 +300,14 @@ class Search {
   // wheel's branch by the reference's rule (keep the branch until the wheel is
   // flip_hysteresis outside the range and the other branch is nearer; a first choice as the
   // constrained algorithm's: cos >= 0 forward, unless backward is nearer a narrower range).
-  Motion motion(const Vec& a, const Vec& b, double yaw, double dth) const {
+  Motion motion(const Vec& a, const Vec& b, int j, int dj) const {
     // The unit-time body twist carrying (a, yaw) to (b, yaw + dth) along an arc (the SE(2)
     // logarithm, as the timed reference drives it).
-    const double c = std::cos(yaw), s = std::sin(yaw);
+    const double dth = dj * dh_;
+    const double c = cos_[static_cast<std::size_t>(j)], s = sin_[static_cast<std::size_t>(j)];
     const Vec d = b - a;
     const double px = c * d.x() + s * d.y(), py = -s * d.x() + c * d.y();
-    double S = 1.0 - dth * dth / 6.0, C = dth * (0.5 - dth * dth / 24.0);
-    if (std::abs(dth) >= 1e-4) {
-      S = std::sin(dth) / dth;
-      C = (1.0 - std::cos(dth)) / dth;
-    }
-    const double det = S * S + C * C;
+    const auto& [S, C, det] = arc_[static_cast<std::size_t>(dj + kMaxStep)];
     const double dx = (S * px + C * py) / det, dy = (-C * px + S * py) / det;
     Motion mo;
     PerWheel<Vec> u{};
@@ -299,7 +319,7 @@ class Search {
     const double hyst = p_.flip_hysteresis;
     for (std::size_t i = 0; i < kWheels; ++i) {
       const double ang = std::atan2(u[i].y(), u[i].x());
-      const std::array<double, 2> in{ang, wrapToPi(ang + kPi)};  // forward, backward
+      const std::array<double, 2> in{ang, ang > 0.0 ? ang - kPi : ang + kPi};  // forward, backward
       const std::array<double, 2> out{outside(in[0]), outside(in[1])};
       int first = u[i].x() < 0.0 ? 1 : 0;
       if (out[1 - first] < out[first]) first = 1 - first;
@@ -356,14 +376,28 @@ class Search {
     if (f < 0) f = wide_->isFree({p_.positions[k].x(), p_.positions[k].y(), heading(j)});
     return f == 1;
   }
+  // The real states between nodes k and k + 1 (a sub-sampled search) by the grown checker,
+  // cached by real position and yaw on a grid stride_ times finer than the headings'. Only for
+  // a step of stride_ real ones (a shorter last step rotates faster than `travel` allows).
+  bool interiorWide(std::size_t k, int j, int dj) {
+    if (at_[k + 1] - at_[k] != static_cast<std::size_t>(stride_)) return false;
+    for (std::size_t i = at_[k] + 1; i < at_[k + 1]; ++i) {
+      const int t = static_cast<int>(i - at_[k]);
+      const int key = ((stride_ * j + dj * t) % (stride_ * H_) + stride_ * H_) % (stride_ * H_);
+      auto [it, fresh] = interior_.try_emplace(i * static_cast<std::size_t>(stride_ * H_) + static_cast<std::size_t>(key), 0);
+      if (fresh) it->second = wide_->isFree({full_[i].x(), full_[i].y(), heading(j) + dj * dh_ * t / stride_}) ? 1 : 0;
+      if (!it->second) return false;
+    }
+    return true;
+  }
   // The motion (k, j) -> (k + 1, j + dj), both ends free.
   bool moveFree(std::size_t k, int j, int dj) {
     auto& f = move_[cell(k, j) * (2 * kMaxStep + 1) + static_cast<std::size_t>(dj + kMaxStep)];
     if (f < 0) {
       const int j2 = mod(j + dj);
       f = nodeFree(k, j) && nodeFree(k + 1, j2) &&
-          (open_[k] || (wideFree(k, j) && wideFree(k + 1, j2)) ||
-           motionFree(p_.positions[k], p_.positions[k + 1], heading(j), dj * dh_));
+          (open_[k] || (wideFree(k, j) && wideFree(k + 1, j2) && interiorWide(k, j, dj)) ||
+           motionFree(k, heading(j), dj * dh_));
     }
     return f == 1;
   }
@@ -413,14 +447,23 @@ class Search {
     }
   }
 
-  // The motion from (a, yaw) to (b, yaw + dth): its interior states (the end states are
-  // checked as nodes).
-  bool motionFree(const Vec& a, const Vec& b, double yaw, double dth) const {
-    const Pose2 pa{a.x(), a.y(), yaw}, pb{b.x(), b.y(), yaw + dth};
-    const int n = motionPieces(pa, pb, rc_, step_);
-    for (int i = 1; i < n; ++i) {
-      const double t = static_cast<double>(i) / n;
-      if (!c_.isFree({a.x() + t * (b.x() - a.x()), a.y() + t * (b.y() - a.y()), yaw + t * dth})) return false;
+  // The motion from node k at yaw to node k + 1 at yaw + dth, along the real positions between
+  // the two nodes (a sub-sampled search skips some; a chord would cut their corners), the yaw
+  // changing in proportion: its interior states (the end states are checked as nodes).
+  bool motionFree(std::size_t k, double yaw, double dth) const {
+    const std::size_t i0 = at_[k], i1 = at_[k + 1];
+    const double span = static_cast<double>(i1 - i0);
+    Pose2 prev{full_[i0].x(), full_[i0].y(), yaw};
+    for (std::size_t i = i0 + 1; i <= i1; ++i) {
+      const Pose2 q{full_[i].x(), full_[i].y(), yaw + dth * static_cast<double>(i - i0) / span};
+      if (i < i1 && !c_.isFree(q)) return false;
+      const int n = motionPieces(prev, q, rc_, step_);
+      for (int m = 1; m < n; ++m) {
+        const double t = static_cast<double>(m) / n;
+        if (!c_.isFree({prev.x + t * (q.x - prev.x), prev.y + t * (q.y - prev.y), prev.yaw + t * (q.yaw - prev.yaw)}))
+          return false;
+      }
+      prev = q;
     }
     return true;
   }
@@ -435,7 +478,11 @@ class Search {
 
   const HeadingProblem& p_;
   const maps::FootprintChecker& c_;
+  const std::vector<Vec>& full_;
+  const std::vector<std::size_t>& at_;
   std::unique_ptr<maps::FootprintChecker> wide_;
+  int stride_ = 1;
+  std::unordered_map<std::size_t, std::uint8_t> interior_;
   double step_, rc_;
   int H_ = 144;
   double dh_ = 0.0, lo_ = 0.0, hi_ = 0.0, flip_cost_ = 0.0, turn_cost_ = 0.0, inv_v_ = 1.0;
@@ -445,7 +492,8 @@ class Search {
   std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
   std::vector<std::size_t> flip_nodes_;
   std::vector<bool> open_;
-  std::vector<double> headings_;
+  std::vector<double> headings_, cos_, sin_;
+  std::array<std::array<double, 3>, 2 * kMaxStep + 1> arc_{};  // S, C, S^2 + C^2 per dj
   std::vector<std::int8_t> node_, wide_node_, move_, reach_;  // caches (-1 unknown) and reach
   std::vector<double> goal_turn_;  // per heading at the end: 0 ramp, the turn, or inf
   std::vector<double> turn_of_;  // per (layer, state): the signed turn in place that reached it
@@ -601,7 +649,7 @@ HeadingProfile chooseHeadings(const HeadingProblem& p, const maps::FootprintChec
     sub.positions.clear();
     for (std::size_t k : at) sub.positions.push_back(pos[k]);
     sub.spacing = p.spacing * static_cast<double>(stride);
-    Search search(sub, checker, step);
+    Search search(sub, checker, step, pos, at);
     std::vector<double> sub_turns;
     const std::vector<double> sub_yaw = search.run(out.flips, sub_turns);
     std::vector<double> yaw;

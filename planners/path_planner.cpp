@@ -52,6 +52,8 @@ void validate(const PlanRequest& r) {
     os << "range = " << r.range << ": must be finite and >= 0 (m; 0 = OMPL's default)";
   } else if (!std::isfinite(r.interpolation_spacing) || !(r.interpolation_spacing > 0.0)) {
     os << "interpolation_spacing = " << r.interpolation_spacing << ": must be finite and > 0 (m)";
+  } else if (r.heading_time && !(std::isfinite(*r.heading_time) && *r.heading_time >= 0.0 && *r.heading_time < r.time_budget)) {
+    os << "heading_time = " << *r.heading_time << ": must be finite, >= 0 and < time_budget = " << r.time_budget << " (s)";
   }
   if (!os.str().empty()) throw std::invalid_argument(os.str());
 }
@@ -222,7 +224,8 @@ PlanResult PathPlanner::plan(const PlanRequest& original, std::stop_token cancel
     // that for simplification (which runs at least one pass). Polled by the planner, the
     // condition also notes the first exact solution and honours the caller's cancel.
     const bool new_headings = request.motion == MotionModel::Omnidirectional && request.heading != HeadingMode::Free;
-    const double heading_reserve = new_headings ? std::min(0.1 * request.time_budget, 0.15) : 0.0;
+    const double heading_reserve =
+        new_headings ? request.heading_time.value_or(std::min(0.1 * request.time_budget, 0.15)) : 0.0;
     const double budget = request.time_budget - heading_reserve;
     const double reserve = request.simplify ? std::clamp(0.1 * budget, 0.01, 0.5) : 0.0;
     const Clock::time_point t_solve = Clock::now();

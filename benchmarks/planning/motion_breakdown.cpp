@@ -3,9 +3,13 @@
 // reference and prints each leg (dwell, driving time, its length) and the time lost to the
 // speed caps (driving time minus length / (margin v_max)).
 //   fourws-motion-breakdown SCENARIO [--heading auto|free|...] [--seed N] [--time S] [--legs]
+//                           [--planner NAME] [--refine S] [--direct] [--out P.csv]
+// --direct: the heading search alone on the plan's waypoints, without a time limit (wall and
+// CPU time, predicted flips); --planner RRTConnect stops at its first path (the same for a seed).
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <string>
 
 #include "fourws/config/robot_config.hpp"
@@ -58,7 +62,7 @@ void report(const char* what, const std::vector<fourws::Pose2>& path, const four
 int main(int argc, char** argv) {
   using namespace fourws;
   if (argc < 2) {
-    std::fprintf(stderr, "usage: %s SCENARIO [--heading MODE] [--seed N] [--time S] [--legs] [--out P.csv]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s SCENARIO [--heading MODE] [--seed N] [--time S] [--legs] [--planner NAME] [--refine S] [--direct] [--out P.csv]\n", argv[0]);
     return 2;
   }
   const std::string name = argv[1];
@@ -73,6 +77,10 @@ int main(int argc, char** argv) {
     if (i + 1 >= argc) return 2;
     const std::string v = argv[++i];
     if (a == "--heading") rq.heading = planning::parseHeadingMode(v);
+    else if (a == "--planner") {
+      rq.planner = planning::parsePlannerType(v);
+      rq.stop_at_first_solution = v == "RRTConnect";  // then deterministic for a seed
+    }
     else if (a == "--seed") rq.seed = static_cast<std::uint32_t>(std::stoul(v));
     else if (a == "--time") rq.time_budget = std::stod(v);
     else if (a == "--refine") refine = std::stod(v);
@@ -129,11 +137,14 @@ int main(int argc, char** argv) {
       hp.limits = robot.limits;
       planning::CornerSmoothingOptions co;
       const auto t0 = std::chrono::steady_clock::now();
+      const std::clock_t c0 = std::clock();
       hp.positions = planning::smoothCorners(poly, planner.planningChecker(), co);
       const auto prof = planning::chooseHeadings(hp, planner.planningChecker(), planner.motionStep());
       const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      std::printf("direct %s: %s %s, %zu positions, %.3f s, predicted flips %d\n", planning::toString(hp.mode),
-                  prof.ok ? "ok" : "failed", prof.message.c_str(), hp.positions.size(), dt, prof.flips);
+      const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+      std::printf("direct %s: %s %s, %zu positions, %.3f s wall, %.3f s CPU, predicted flips %d\n",
+                  planning::toString(hp.mode), prof.ok ? "ok" : "failed", prof.message.c_str(), hp.positions.size(),
+                  dt, cpu, prof.flips);
       if (prof.ok) report("direct", prof.poses, robot, ideal, legs);
     }
     return 0;

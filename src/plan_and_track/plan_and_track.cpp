@@ -62,7 +62,10 @@ planning::PlanResult planForRobot(const planning::PathPlanner& planner, const pl
                       request.motion == planning::MotionModel::Omnidirectional && refine_share > 0.0;
   const auto t0 = std::chrono::steady_clock::now();
   planning::PlanRequest rq = request;
-  if (refine) rq.time_budget = (1.0 - refine_share) * request.time_budget;
+  // The planner plans for the first 1 - refine_share of the budget; the heading search may
+  // use the rest, and the refinement gets what the search leaves (the search matters more:
+  // without its profile the planner's headings keep their flips).
+  if (refine) rq.heading_time = refine_share * request.time_budget;
   planning::PlanResult r = planner.plan(rq, cancel);
   keepFasterHeadings(r, config, &planner.checker());
   if (!refine || !r.solved() || r.path.size() < 3 || cancel.stop_requested()) return r;

@@ -197,6 +197,43 @@ TEST(SmoothCorners, RejectsBadOptionsAndKeepsCornersWithoutRoom) {
   EXPECT_NEAR(length(sharp), 5.25 + 5.75, 1e-9);
 }
 
+// The maze's planned positions (RRTConnect's first path, deterministic for its seed) are long
+// enough (over 1000) to be searched on every other position. The profile must hold at the
+// positions between the searched ones too: the motion between two searched ones runs through
+// them, not along the chord, which cuts the polyline's corners (8 of seeds 1-12 failed the
+// final check that way before). Found without a time limit, free by the brute-force check,
+// with few flips (the planner's own headings need about a hundred).
+TEST(ChooseHeadings, LongMazePathsSearchedOnEveryOtherPositionAreFree) {
+  const maps::OccupancyGrid grid = test::projectMap("maze");
+  const maps::Footprint fp = maps::Footprint::paperRobot();
+  const PathPlanner planner(grid, fp);
+  for (std::uint32_t seed : {3u, 5u, 7u}) {
+    PlanRequest rq;
+    rq.start = {0.825, 0.825, 0.0};
+    rq.goal = {14.325, 14.325, kPi / 2};
+    rq.planner = PlannerType::RRTConnect;
+    rq.stop_at_first_solution = true;
+    rq.heading = HeadingMode::Free;
+    rq.time_budget = 30.0;
+    rq.seed = seed;
+    const PlanResult r = planner.plan(rq);
+    ASSERT_EQ(r.status, PlanStatus::Exact) << r.message;
+    std::vector<Vec> poly;
+    for (const Pose2& w : r.waypoints) poly.emplace_back(w.x, w.y);
+    HeadingProblem p;
+    p.positions = smoothCorners(poly, planner.planningChecker());
+    ASSERT_GT(p.positions.size(), 1100u) << "seed " << seed;  // searched with a stride of 2 or more
+    p.start_yaw = rq.start.yaw;
+    p.goal_yaw = rq.goal.yaw;
+    const HeadingProfile h = chooseHeadings(p, planner.planningChecker(), planner.motionStep());
+    ASSERT_TRUE(h.ok) << "seed " << seed << ": " << h.message;
+    EXPECT_TRUE(posesFreeBruteForce(grid, fp, h.poses)) << "seed " << seed;
+    EXPECT_LE(h.flips, 20) << "seed " << seed;
+    EXPECT_NEAR(h.poses.front().x, rq.start.x, 1e-12);
+    EXPECT_NEAR(angleDiff(h.poses.back().yaw, rq.goal.yaw), 0.0, 1e-12);
+  }
+}
+
 // Planning with each heading mode on the warehouse demo problem: paths free by brute force.
 TEST(PlanHeadings, EveryModeOnTheWarehouseIsFreeByBruteForce) {
   const maps::OccupancyGrid grid = test::projectMap("warehouse");

@@ -102,6 +102,12 @@ TEST(PlannerOutcomes, MalformedRequestsThrowNamingTheField) {
   r = base;
   r.clearance_weight = -1.0;
   EXPECT_NE(msg(r).find("clearance_weight"), std::string::npos);
+  for (double bad : {-0.1, 1.0, 2.0, std::nan("")}) {  // the budget is 1 s
+    r = base;
+    r.time_budget = 1.0;
+    r.heading_time = bad;
+    EXPECT_NE(msg(r).find("heading_time"), std::string::npos) << bad;
+  }
 }
 
 TEST(PlannerOutcomes, OmplPrintsNothing) {

@@ -96,10 +96,11 @@ void keepFasterHeadings(planning::PlanResult& plan, const tracking::TrackerConfi
                         const maps::FootprintChecker* body = nullptr);
 
 /// How `fourws plan`, the demo and PlanAndTrack::plan plan for a robot. With heading Auto
-/// (omnidirectional): `planner` plans with the first 1 - refine_share of the budget (the
-/// heading search included), keepFasterHeadings() picks its profile or the planner's headings,
-/// and refinePath() (path_refinement.hpp) improves that one against the timed reference for
-/// `config` until the budget ends (or 3000 timed references: then the same path for a seed
+/// (omnidirectional): `planner` plans the positions within the first 1 - refine_share of the
+/// budget and its heading search may use the rest (PlanRequest::heading_time),
+/// keepFasterHeadings() picks its profile or the planner's headings, and refinePath()
+/// (path_refinement.hpp) improves that one against the timed reference for `config` until the
+/// budget ends (or 3000 timed references: then the same path for a seed
 /// and a deterministic planner), every change re-checked with planner.planningChecker();
 /// PlanResult::refine_time says how long. Other modes: plan() and keepFasterHeadings() only.
 /// @throws std::invalid_argument for a malformed request or refine_share outside [0, 0.9].

@@ -3,6 +3,7 @@
 /// OMPL planning of the footprint on an occupancy grid (no OMPL types here).
 
 #include <cstdint>
+#include <optional>
 #include <memory>
 #include <stop_token>
 
@@ -47,6 +48,12 @@ struct PlanRequest {
   /// result against the timed reference, keeping the wheels off the steering range's ends);
   /// Free: the planner's own; Tangent and Fixed fail the plan where they do not fit.
   HeadingMode heading = HeadingMode::Auto;
+  /// With a heading mode other than Free: the time (s) kept for the heading stage at the end
+  /// of time_budget. The planner and its shortcutting stop that long before the budget ends;
+  /// the heading search may run until it ends. Unset: min(0.1 time_budget, 0.15 s).
+  /// fourws::planForRobot sets it to its refinement's share (the refinement gets what the
+  /// heading search leaves). Finite, >= 0 and < time_budget.
+  std::optional<double> heading_time;
   /// With a heading mode other than Free: round the position path's corners into arcs first
   /// (smoothCorners), falling back to the corners where no free heading profile fits the arcs.
   bool smooth_corners = true;
