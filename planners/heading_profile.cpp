@@ -368,7 +368,11 @@ class Search {
   // footprint.
   bool nodeFree(std::size_t k, int j) {
     auto& f = node_[cell(k, j)];
-    if (f < 0) f = (k == 0 && j == 0) || open_[k] || c_.isFree({p_.positions[k].x(), p_.positions[k].y(), heading(j)});
+    // The grown footprint first: where it is free (most free states), so is the footprint,
+    // and moveFree needs its answer anyway.
+    if (f < 0)
+      f = (k == 0 && j == 0) || open_[k] || wideFree(k, j) ||
+          c_.isFree({p_.positions[k].x(), p_.positions[k].y(), heading(j)});
     return f == 1;
   }
   bool wideFree(std::size_t k, int j) {
