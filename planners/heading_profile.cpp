@@ -45,6 +45,10 @@ void validate(const HeadingProblem& p, double step) {
     os << "time_limit = " << p.time_limit << ": must be > 0 (s)";
   } else if (!std::isfinite(p.flip_hysteresis) || p.flip_hysteresis < 0.0) {
     os << "flip_hysteresis = " << p.flip_hysteresis << ": must be finite and >= 0 (rad)";
+  } else if (!std::isfinite(p.range_margin) || p.range_margin < 0.0) {
+    os << "range_margin = " << p.range_margin << ": must be finite and >= 0 (rad)";
+  } else if (!std::isfinite(p.margin_weight) || p.margin_weight < 0.0) {
+    os << "margin_weight = " << p.margin_weight << ": must be finite and >= 0";
   } else {
     for (std::size_t k = 0; k < p.positions.size(); ++k) {
       if (!p.positions[k].allFinite()) {
@@ -103,6 +107,7 @@ class Search {
   Search(const HeadingProblem& p, const maps::FootprintChecker& c, double step, const std::vector<Vec>& full,
          const std::vector<std::size_t>& at)
       : p_(p), c_(c), full_(full), at_(at), step_(step), rc_(c.footprint().circumscribedRadius()) {
+    stride_ = at.size() > 1 ? static_cast<int>(at[1] - at[0]) : 1;
     const double d = std::min(2.0 * kPi / 144.0, p.spacing / rc_);
     H_ = static_cast<int>(std::ceil(2.0 * kPi / d - 1e-9));
     dh_ = 2.0 * kPi / H_;
@@ -111,7 +116,6 @@ class Search {
     // than `c`, the footprints of the free states at both ends cover the motion between them
     // at the checker's resolution (a shortcut; otherwise the motion's interior states are
     // checked).
-    stride_ = at.size() > 1 ? static_cast<int>(at[1] - at[0]) : 1;
     const double travel = p.spacing / stride_ + rc_ * kMaxStep * dh_ / stride_;
     const double grow = 0.5 * std::max(0.0, travel - step);
     wide_ = std::make_unique<maps::FootprintChecker>(c, c.footprint().inflated(grow));
@@ -124,6 +128,7 @@ class Search {
     flip_cost_ = stop + (steer_finite ? steerTime(kPi, rate, acc) : 0.0);
     turn_cost_ = stop + (steer_finite ? 2.0 * steerTime(0.5 * kPi, rate, acc) : 0.0);
     inv_v_ = std::isfinite(v) ? 1.0 / v : 1.0;
+    margin_on_ = p.range_margin > 0.0 && p.margin_weight > 0.0;
     headings_.resize(static_cast<std::size_t>(H_));
     cos_.resize(static_cast<std::size_t>(H_));
     sin_.resize(static_cast<std::size_t>(H_));
@@ -188,8 +193,9 @@ class Search {
             if (!std::isfinite(c0)) continue;
             bool flipped = false;
             const int m2 = branches(mo, m, flipped);
-            const double c = c0 + mo.ell * inv_v_ + (flipped ? flip_cost_ : 0.0);
+            const double c1 = c0 + mo.ell * inv_v_ + (flipped ? flip_cost_ : 0.0);
             const auto relax = [&](int to) {
+              const double c = c1 + marginCost(mo, to);
               if (c < next[idx(j2, to)]) {
                 next[idx(j2, to)] = c;
                 back[(k + 1) * S + idx(j2, to)] = static_cast<std::int32_t>(idx(j, m));
@@ -289,8 +295,17 @@ class Search {
     std::array<std::array<int, 3>, kWheels> next{};  // [wheel][from: 0, 1, unset]
     std::array<std::array<bool, 2>, kWheels> flip{};
     std::array<std::array<bool, 2>, kWheels> fits{};  // within the range (+ hysteresis) on branch bit
+    std::array<std::array<double, 2>, kWheels> depth{};  // into the range margin on branch bit, <= 1.5
     int moving = 0;  // mask of the wheels that are not singular
   };
+  // The refinement's margin cost (path_refinement.cpp): margin_weight times the motion's time
+  // at v_max times the deepest wheel's depth into the margin, on the branches of `mask`.
+  double marginCost(const Motion& mo, int mask) const {
+    if (!margin_on_) return 0.0;
+    double d = 0.0;
+    for (std::size_t i = 0; i < kWheels; ++i) d = std::max(d, mo.depth[i][static_cast<std::size_t>((mask >> i) & 1)]);
+    return p_.margin_weight * d * mo.ell * inv_v_;
+  }
   std::size_t idx(int j, int m) const { return static_cast<std::size_t>(j) * kMasks + static_cast<std::size_t>(m); }
   int mod(int j) const { return ((j % H_) + H_) % H_; }
   double heading(int j) const { return headings_[static_cast<std::size_t>(mod(j))]; }
@@ -335,6 +350,9 @@ class Search {
         mo.next[i][static_cast<std::size_t>(bit)] = flip ? 1 - bit : bit;
         mo.flip[i][static_cast<std::size_t>(bit)] = flip;
         mo.fits[i][static_cast<std::size_t>(bit)] = singular || (x <= hi_ + hyst && x >= lo_ - hyst);
+        if (margin_on_ && !singular)
+          mo.depth[i][static_cast<std::size_t>(bit)] =
+              std::min(1.5, std::max({x - (hi_ - p_.range_margin), lo_ + p_.range_margin - x, 0.0}) / p_.range_margin);
       }
     }
     return mo;
@@ -486,6 +504,7 @@ class Search {
   const std::vector<std::size_t>& at_;
   std::unique_ptr<maps::FootprintChecker> wide_;
   int stride_ = 1;
+  bool margin_on_ = false;
   std::unordered_map<std::size_t, std::uint8_t> interior_;
   double step_, rc_;
   int H_ = 144;

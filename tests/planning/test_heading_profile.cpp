@@ -197,6 +197,48 @@ TEST(SmoothCorners, RejectsBadOptionsAndKeepsCornersWithoutRoom) {
   EXPECT_NEAR(length(sharp), 5.25 + 5.75, 1e-9);
 }
 
+// A crab across the open, start and goal facing north, travelling east: at the start heading
+// every wheel sits at -90 deg, the steering range's end, for the whole way (nothing left to
+// correct with). With the range-margin cost the search turns the body off it; without it
+// (range_margin 0) it stays there. Depth measured on the output poses (body-frame travel
+// direction of the origin), both free by the brute-force check.
+TEST(ChooseHeadings, AutoKeepsTheWheelsOffTheRangeEnds) {
+  const maps::OccupancyGrid g = gridOf(12.0, 6.0, [](double, double) { return false; });
+  const maps::Footprint fp = maps::Footprint::paperRobot();
+  const maps::FootprintChecker c(g, fp.inflated(0.025));
+  HeadingProblem p;
+  p.positions = polyline({{1.5, 3.0}, {10.5, 3.0}}, 0.05);
+  p.start_yaw = kPi / 2;
+  p.goal_yaw = kPi / 2;
+  const auto shareInMargin = [](const std::vector<Pose2>& poses) {
+    double in = 0.0, all = 0.0;
+    for (std::size_t k = 1; k < poses.size(); ++k) {
+      const double dx = poses[k].x - poses[k - 1].x, dy = poses[k].y - poses[k - 1].y, l = std::hypot(dx, dy);
+      if (l < 1e-9) continue;
+      const double a = std::abs(angleDiff(std::atan2(dy, dx), poses[k - 1].yaw));  // body-frame direction
+      const double off_end = std::min(std::abs(a - kPi / 2), kPi - std::abs(a - kPi / 2));
+      all += l;
+      if (off_end < degToRad(10.0) - 1e-9) in += l;
+    }
+    return in / all;
+  };
+  const HeadingProfile with = chooseHeadings(p, c, 0.05);
+  ASSERT_TRUE(with.ok) << with.message;
+  EXPECT_TRUE(posesFreeBruteForce(g, fp, with.poses));
+  EXPECT_LT(shareInMargin(with.poses), 0.25);
+  EXPECT_EQ(with.flips, 0);
+  p.range_margin = 0.0;
+  const HeadingProfile without = chooseHeadings(p, c, 0.05);
+  ASSERT_TRUE(without.ok) << without.message;
+  EXPECT_TRUE(posesFreeBruteForce(g, fp, without.poses));
+  EXPECT_GT(shareInMargin(without.poses), 0.9);
+  p.range_margin = -0.1;
+  EXPECT_THROW(chooseHeadings(p, c, 0.05), std::invalid_argument);
+  p.range_margin = 0.1;
+  p.margin_weight = NAN;
+  EXPECT_THROW(chooseHeadings(p, c, 0.05), std::invalid_argument);
+}
+
 // The maze's planned positions (RRTConnect's first path, deterministic for its seed) are long
 // enough (over 1000) to be searched on every other position. The profile must hold at the
 // positions between the searched ones too: the motion between two searched ones runs through

@@ -38,6 +38,12 @@ struct HeadingProblem {
   /// A wheel keeps its drive branch until it is this far outside the steering range (the
   /// reference's rule, tracking::TrackerConfig::flip_hysteresis), rad >= 0.
   double flip_hysteresis = degToRad(3.0);
+  /// Auto: a motion with a wheel within this margin of the steering range's ends costs
+  /// margin_weight times its time at v_max times the wheel's depth into the margin (0 at its
+  /// inner edge, 1 at the range's end): the tracker needs angle left to correct with (the
+  /// objective of fourws::refinePath, the same defaults). rad >= 0, and >= 0; 0 turns it off.
+  double range_margin = degToRad(10.0);
+  double margin_weight = 1.0;
   double spacing = 0.05;  ///< m, > 0: position spacing of the output; rotation <= spacing / r_c
   /// s, > 0: past it the search gives up (ok false, "time limit"); +inf: no limit.
   double time_limit = std::numeric_limits<double>::infinity();
@@ -63,7 +69,7 @@ struct HeadingProfile {
 /// plus turning in place (stop, re-steer twice, rotate at v_max of the wheels): at the start,
 /// at the end where the heading grid misses the goal (a goal within half a grid step is met by
 /// a ramp over the last steps), and at corners (positions where the direction turns by more
-/// than 10 deg). Paths of more than about 1000 positions are searched on every 2nd (3rd, ...)
+/// than 10 deg), plus the range-margin cost (range_margin). Paths of more than about 1000 positions are searched on every 2nd (3rd, ...)
 /// position, the headings between interpolated. Positions farther than r_c + 1.5 cells + spacing from every blocked cell skip
 /// the collision checks (any heading is free there). The chosen headings are then smoothed (moving average) where that stays free.
 /// Every state and every motion between consecutive poses is checked with `checker` at
