@@ -20,6 +20,9 @@
 
 namespace fourws::planning {
 namespace {
+// Heading search time per output pose on long paths: the maze's 1750 poses took 0.5-0.6 s of
+// CPU (fourws-motion-breakdown maze_corners --planner RRTConnect --direct), plus a margin.
+constexpr double kHeadingSecondsPerPose = 4e-4;
 
 using Clock = std::chrono::steady_clock;
 
@@ -226,11 +229,31 @@ PlanResult PathPlanner::plan(const PlanRequest& original, std::stop_token cancel
     const bool new_headings = request.motion == MotionModel::Omnidirectional && request.heading != HeadingMode::Free;
     const double heading_reserve =
         new_headings ? request.heading_time.value_or(std::min(0.1 * request.time_budget, 0.15)) : 0.0;
-    const double budget = request.time_budget - heading_reserve;
+    double budget = request.time_budget - heading_reserve;
     const double reserve = request.simplify ? std::clamp(0.1 * budget, 0.01, 0.5) : 0.0;
     const Clock::time_point t_solve = Clock::now();
-    const double plan_until = budget - reserve - secondsSince(t_start);
+    const double t_setup = secondsSince(t_start);
+    double plan_until = budget - reserve - t_setup;
     double& first = result.first_solution_time;
+    // The heading search takes about kHeadingSecondsPerPose per output pose: once the first
+    // exact path is known, the planner stops early enough to leave that much (at most 80 % of
+    // the budget) when it is more than heading_reserve. Never before its first path.
+    bool sized = !new_headings;
+    const auto sizeHeadingStage = [&] {
+      sized = true;
+      const auto* path = pdef->getSolutionPath() ? pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>() : nullptr;
+      if (!path) return;
+      double length = 0.0;
+      for (std::size_t i = 1; i < path->getStateCount(); ++i) {
+        const Pose2 a = detail::toPose(path->getState(i - 1)), b = detail::toPose(path->getState(i));
+        length += std::hypot(b.x - a.x, b.y - a.y);
+      }
+      const double need = std::min(0.8 * request.time_budget, kHeadingSecondsPerPose * length / request.interpolation_spacing);
+      if (need > heading_reserve) {
+        budget = std::max(request.time_budget - need, secondsSince(t_start));
+        plan_until = std::max(0.0, budget - reserve - t_setup);
+      }
+    };
     // Anytime planners hand their path to the problem definition only when they stop: their
     // first solution shows in the intermediate-solution callback or the "best cost" progress
     // property instead.
@@ -247,6 +270,7 @@ PlanResult PathPlanner::plan(const PlanRequest& original, std::stop_token cancel
       if (std::isnan(first)) {
         if (pdef->hasExactSolution() || (best_cost && std::isfinite(std::strtod(best_cost().c_str(), nullptr)))) first = t;
       }
+      if (!sized && pdef->hasExactSolution()) sizeHeadingStage();
       return t >= plan_until || cancel.stop_requested();
     });
     const ompl::base::PlannerStatus status = ss->solve(ptc);
