@@ -237,7 +237,8 @@ PlanResult PathPlanner::plan(const PlanRequest& original, std::stop_token cancel
     double& first = result.first_solution_time;
     // The heading search takes about kHeadingSecondsPerPose per output pose: once the first
     // exact path is known, the planner stops early enough to leave that much (at most 80 % of
-    // the budget) when it is more than heading_reserve. Never before its first path.
+    // the budget) when it is more than heading_reserve, but not before its first path nor
+    // before half of its own time (the rest keeps shortening the path).
     bool sized = !new_headings;
     const auto sizeHeadingStage = [&] {
       sized = true;
@@ -250,7 +251,9 @@ PlanResult PathPlanner::plan(const PlanRequest& original, std::stop_token cancel
       }
       const double need = std::min(0.8 * request.time_budget, kHeadingSecondsPerPose * length / request.interpolation_spacing);
       if (need > heading_reserve) {
-        budget = std::max(request.time_budget - need, secondsSince(t_start));
+        const double half = t_setup + 0.5 * plan_until;
+        budget = std::max({request.time_budget - need, secondsSince(t_start), half + reserve});
+        budget = std::min(budget, request.time_budget - heading_reserve);
         plan_until = std::max(0.0, budget - reserve - t_setup);
       }
     };

@@ -51,8 +51,8 @@ struct PlanRequest {
   /// With a heading mode other than Free: the time (s) kept for the heading stage at the end
   /// of time_budget. The planner and its shortcutting stop that long before the budget ends
   /// (longer, once the first path shows that the search needs more: about 0.4 ms per output
-  /// pose, at most 80 % of the budget, never before the first path); the heading search may
-  /// run until the budget ends. Unset: min(0.1 time_budget, 0.15 s).
+  /// pose, at most 80 % of the budget; never before the first path nor before half of the
+  /// planner's own time); the heading search may run until the budget ends. Unset: min(0.1 time_budget, 0.15 s).
   /// fourws::planForRobot sets it to its refinement's share (the refinement gets what the
   /// heading search leaves). Finite, >= 0 and < time_budget.
   std::optional<double> heading_time;
