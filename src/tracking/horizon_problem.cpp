@@ -20,7 +20,14 @@ using std::sin;
 using std::sqrt;
 
 // Offsets of a step's variables.
-constexpr int kC = 0, kS = 3, kPose = 4, kDelta = 7;
+constexpr int kC = 0, kS = 3, kPose = 4, kDelta = 7, kSlack = kHorizonSlack;
+constexpr int kFirstSoftRow = 20;  // rows 20..31 are soft (horizon_problem.hpp)
+
+// Slack variable of soft row m (20..31) of step k: sigma+ (minus = false) or sigma-.
+int slackVar(int k, int m, bool minus) {
+  const int g = (m - kFirstSoftRow) / 4, i = (m - kFirstSoftRow) % 4;
+  return V * k + kSlack + 8 * g + (minus ? 4 : 0) + i;
+}
 
 // The values a row or an objective term reads, in its own order: variable `var[j]`, or the
 // constant val[j] where var[j] < 0 (quantities before step 0).
@@ -36,6 +43,9 @@ struct Slots {
 };
 
 int at(int k, int offset) { return V * k + offset; }
+
+void rowBounds(const HorizonData& d, int c, double& lower, double& upper);
+int rowSlacks(const HorizonData& d, int c, int* var, double* coef);
 
 void addChart(Slots& s, int k) {
   for (int j = 0; j < 3; ++j) s.add(at(k, kC + j));
@@ -243,12 +253,13 @@ bool isPose(int l) { return l >= kPose && l < kDelta; }
 bool diagonalCoupled(int li, int lj) {
   if (isMotion(li) && isMotion(lj)) return true;
   if (isPose(li) && isPose(lj)) return true;
+  if (li >= kSlack) return false;  // the slacks enter linearly
   if (li >= kDelta) return lj == li || (lj < kS);
   return false;
 }
 bool offCoupled(int li, int lj) {
   if (isMotion(li)) return isMotion(lj) || lj == kPose + 2;
-  return li >= kDelta && lj == li;
+  return li >= kDelta && li < kSlack && lj == li;
 }
 
 // Offsets of the entries of a step's block in hessianStructure's order (-1: not in the
@@ -312,7 +323,15 @@ int HorizonProblem::dependencies(int c, int* vars) const {
   int n = 0;
   for (int j = 0; j < s.n; ++j)
     if (s.var[static_cast<std::size_t>(j)] >= 0) vars[n++] = s.var[static_cast<std::size_t>(j)];
-  return n;
+  double coef[2];
+  return n + rowSlacks(d_, c, vars + n, coef);
+}
+
+double HorizonProblem::maxSlack(const double* x) const {
+  double m = 0.0;
+  for (int k = 0; k < d_.steps; ++k)
+    for (int j = kSlack; j < V; ++j) m = std::max(m, x[V * k + j]);
+  return m;
 }
 
 void HorizonProblem::variableBounds(double* lower, double* upper) const {
@@ -327,6 +346,10 @@ void HorizonProblem::variableBounds(double* lower, double* upper) const {
     }
     lo[kS] = -d_.speed_bound;
     hi[kS] = d_.speed_bound;
+    for (int j = kSlack; j < V; ++j) {
+      lo[j] = 0.0;
+      hi[j] = k == 0 && j >= kSlack + 8 ? 0.0 : kInfBound;  // step 0: drive slacks only
+    }
     for (std::size_t i = 0; i < kWheels; ++i) {
       lo[kDelta + static_cast<int>(i)] = k == 0 ? d_.first_lo[i] : d_.range_lo;
       hi[kDelta + static_cast<int>(i)] = k == 0 ? d_.first_hi[i] : d_.range_hi;
@@ -335,7 +358,13 @@ void HorizonProblem::variableBounds(double* lower, double* upper) const {
 }
 
 void HorizonProblem::constraintBounds(double* lower, double* upper) const {
-  for (int c = 0; c < constraints(); ++c) {
+  for (int c = 0; c < constraints(); ++c) rowBounds(d_, c, lower[c], upper[c]);
+}
+
+namespace {
+
+void rowBounds(const HorizonData& d_, int c, double& lower, double& upper) {
+  {
     const int k = c / kHorizonRows, m = c % kHorizonRows;
     const double h = d_.h[static_cast<std::size_t>(k)];
     double lo = 0.0, hi = 0.0;
@@ -365,13 +394,35 @@ void HorizonProblem::constraintBounds(double* lower, double* upper) const {
       hi = d_.accel_max * (k == 0 ? h : 0.5 * (h + d_.h[static_cast<std::size_t>(k - 1)]));
       lo = -hi;
     }
-    lower[c] = lo;
-    upper[c] = hi;
+    lower = lo;
+    upper = hi;
   }
 }
 
+// The slacks of row c (var, coefficient in the row), 0 or 2 of them: b (sigma- - sigma+) /
+// kSlackUnit with b the row's bound. None where the row is unbounded (step 0's rate and
+// acceleration rows).
+int rowSlacks(const HorizonData& d, int c, int* var, double* coef) {
+  const int k = c / kHorizonRows, m = c % kHorizonRows;
+  if (m < kFirstSoftRow || (k == 0 && m >= 24)) return 0;
+  double lo = 0.0, hi = 0.0;
+  rowBounds(d, c, lo, hi);
+  var[0] = slackVar(k, m, false);
+  coef[0] = -hi / kSlackUnit;
+  var[1] = slackVar(k, m, true);
+  coef[1] = hi / kSlackUnit;
+  return 2;
+}
+
+}  // namespace
+
+// The exact L1 penalty on the slacks (linear: no Hessian).
+double slackGradient(const HorizonData& d) { return d.slack_weight / kSlackUnit; }
+
 double HorizonProblem::objective(const double* x) const {
   double J = 0.0;
+  for (int k = 0; k < d_.steps; ++k)
+    for (int j = kSlack; j < V; ++j) J += slackGradient(d_) * x[V * k + j];
   Slots s;
   for (int k = 0; k < d_.steps; ++k)
     for (int t = 0; t < kTerms; ++t) {
@@ -383,6 +434,8 @@ double HorizonProblem::objective(const double* x) const {
 
 void HorizonProblem::gradient(const double* x, double* grad) const {
   std::fill(grad, grad + variables(), 0.0);
+  for (int k = 0; k < d_.steps; ++k)
+    for (int j = kSlack; j < V; ++j) grad[V * k + j] = slackGradient(d_);
   Slots s;
   for (int k = 0; k < d_.steps; ++k)
     for (int t = 0; t < kTerms; ++t) {
@@ -401,18 +454,22 @@ void HorizonProblem::constraintValues(const double* x, double* g) const {
   for (int c = 0; c < constraints(); ++c) {
     rowSlots(d_, c, s);
     g[c] = valueOf(s, x, [&](const double* v) { return rowValue(d_, c, v); });
+    int var[2];
+    double coef[2];
+    const int ns = rowSlacks(d_, c, var, coef);
+    for (int j = 0; j < ns; ++j) g[c] += coef[j] * x[var[j]];
   }
 }
 
 int HorizonProblem::jacobianNonzeros() const {
   int n = 0;
-  std::array<int, kSlots> deps{};
+  std::array<int, kMaxDependencies> deps{};
   for (int c = 0; c < constraints(); ++c) n += dependencies(c, deps.data());
   return n;
 }
 
 void HorizonProblem::jacobianStructure(int* rows, int* cols) const {
-  std::array<int, kSlots> deps{};
+  std::array<int, kMaxDependencies> deps{};
   int n = 0;
   for (int c = 0; c < constraints(); ++c) {
     const int nd = dependencies(c, deps.data());
@@ -432,6 +489,10 @@ void HorizonProblem::jacobianValues(const double* x, double* values) const {
       for (int a = 0; a < s.n; ++a)
         if (s.var[static_cast<std::size_t>(a)] >= 0) values[n++] = j.g[static_cast<std::size_t>(a)];
     });
+    int var[2];
+    double coef[2];
+    const int ns = rowSlacks(d_, c, var, coef);
+    for (int a = 0; a < ns; ++a) values[n++] = coef[a];
   }
 }
 

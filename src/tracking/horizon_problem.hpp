@@ -4,9 +4,10 @@
 // N steps; step 0 lasts one control period, the others horizon_dt each. Multiple shooting:
 // step k's variables (kHorizonVars of them, at kHorizonVars * k) are its motion in the chart
 // of step_problem.hpp (c_x, c_y, c_w, s: twist s (c_x, c_y, c_w / p)), the pose at its end
-// (X, Y, Theta) and the constrained algorithm's steering angle of each wheel at it
-// (delta_1..4), so that every constraint and every objective term depends on the variables of
-// at most three consecutive steps and the Jacobian and the Hessian are banded by step.
+// (X, Y, Theta), the constrained algorithm's steering angle of each wheel at it (delta_1..4),
+// and the slacks of its soft rows (below), so that every constraint and every objective term
+// depends on the variables of at most three consecutive steps and the Jacobian and the
+// Hessian are banded by step.
 //
 // Rows of step k (kHorizonRows of them, at kHorizonRows * k), with w_i = w_i(c_k) the wheel
 // velocities per unit speed (chart.hpp) and b_i the leg's drive branch:
@@ -25,6 +26,16 @@
 //             <= accel_max (h_k + h_{k-1}) / 2              (steering acceleration; at k = 0
 //           against the previous command's rate, over h_0; at k = 0 both unbounded: the
 //           arcs of step 0 hold them)
+// Soft rows: 20..31 (drive acceleration, steering rate and acceleration) each get two slacks
+// sigma+, sigma- >= 0 (variables 11..34 of the step: 11 + 8 g + 4 j + i for group g = drive,
+// rate, acceleration, j = 0 for sigma+ and 1 for sigma-, wheel i): the row reads
+// r + b (sigma- - sigma+) / kSlackUnit with b its bound (so a slack is an excess relative to
+// the bound, in units of 1 / kSlackUnit), and the objective adds
+// slack_weight / kSlackUnit * sum sigma: an exact L1 penalty, so that the program is feasible
+// from any previous command and measured angles (step 0's arcs), and equals the hard program
+// wherever that is feasible and slack_weight exceeds its multipliers. At k = 0 the rate and
+// acceleration slacks are fixed at 0 (those rows are unbounded there). The speed and friction
+// rows stay hard: with the drive rows soft, s = 0 always meets them.
 // Bounds: delta_i in the steering range; at k = 0 in the arc enforceLimits allows (rate,
 // lead, acceleration: command_limits.hpp), so that the first step is sent unclamped.
 // Objective: per step the pose error against the timed target (cross-track, along-track,
@@ -44,7 +55,12 @@
 
 namespace fourws::tracking::detail {
 
-inline constexpr int kHorizonVars = 11;
+inline constexpr int kHorizonVars = 35;
+/// Variables of a step before its slacks (motion, pose, angles).
+inline constexpr int kHorizonSlack = 11;
+/// A slack of 1 is an excess of 1 / kSlackUnit of its row's bound (keeps the objective's
+/// gradient in the slacks at slack_weight / kSlackUnit, within Ipopt's gradient scaling).
+inline constexpr double kSlackUnit = 100.0;
 inline constexpr int kHorizonRows = 32;
 
 struct HorizonData {
@@ -66,6 +82,8 @@ struct HorizonData {
   TrackerWeights weights{};
   double speed_bound = 3.0, chart_bound = 10.0, pose_bound = 1e6;
   double norm_eps = 1e-3;
+  /// Objective per unit of a soft row's excess relative to its bound (exact L1 penalty).
+  double slack_weight = 1e4;
   mutable std::vector<double> scratch;  ///< maxViolation's buffers (no allocation per step)
   /// Sizes the step vectors for `n` steps (keeps their capacity).
   void resize(int n);
@@ -96,8 +114,12 @@ class HorizonProblem final : public Program {
   /// maxViolation restricted to step 0's rows and variables.
   double firstStepViolation(const double* x) const;
 
-  /// Variables row `c` depends on (global indices, at most 8), in the order of its slots.
+  /// Variables row `c` depends on (global indices, at most kMaxDependencies): those of its
+  /// slots in their order, then its slacks.
   int dependencies(int c, int* vars) const;
+  static constexpr int kMaxDependencies = 10;
+  /// The largest slack of x (0: x meets the hard program's rows).
+  double maxSlack(const double* x) const;
 
  private:
   const HorizonData& d_;

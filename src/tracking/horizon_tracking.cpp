@@ -159,6 +159,7 @@ void OptimizingTracker::warmStartHorizon(double* x) {
     xk[1] = c.y();
     xk[2] = c.z();
     xk[3] = s;
+    std::fill(xk + detail::kHorizonSlack, xk + V, 0.0);  // (so the shifted plan is checked hard)
     for (int i = 0; i < kWheels; ++i) {
       const auto ii = static_cast<std::size_t>(i);
       const Eigen::Vector2d w = d.branch[ii] * detail::chartWheelVelocity(config_.geometry, i, c);

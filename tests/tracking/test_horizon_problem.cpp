@@ -1,5 +1,6 @@
 // The receding-horizon program (horizon_problem.hpp): exact derivatives against central finite
-// differences, the banded sparsity pattern, and Ipopt and NLopt solving it feasibly.
+// differences (slacks included), the banded sparsity pattern, Ipopt and NLopt solving it
+// feasibly, and its soft rows keeping it solvable from a state beyond the limits.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -121,6 +122,26 @@ TEST(HorizonProblem, DerivativesMatchFiniteDifferences) {
       Hd[static_cast<std::size_t>(hr[kk])][static_cast<std::size_t>(hc[kk])] = hv[kk];
       Hd[static_cast<std::size_t>(hc[kk])][static_cast<std::size_t>(hr[kk])] = hv[kk];
     }
+    // The slacks: the L1 penalty's gradient, and each soft row's two slacks with the row's
+    // bound / kSlackUnit, opposite signs (the finite differences below check the values).
+    std::vector<double> lo(static_cast<std::size_t>(m)), hi(lo);
+    p.constraintBounds(lo.data(), hi.data());
+    for (int k = 0; k < N; ++k) {
+      for (int j = kHorizonSlack; j < kHorizonVars; ++j)
+        EXPECT_DOUBLE_EQ(grad[static_cast<std::size_t>(kHorizonVars * k + j)],
+                         d.slack_weight / kSlackUnit);
+      for (int r = 20; r < kHorizonRows; ++r) {
+        const auto c = static_cast<std::size_t>(kHorizonRows * k + r);
+        const int g = (r - 20) / 4, i = (r - 20) % 4;
+        const auto plus = static_cast<std::size_t>(kHorizonVars * k + kHorizonSlack + 8 * g + i);
+        const double b = k == 0 && r >= 24 ? 0.0 : hi[c] / kSlackUnit;
+        EXPECT_DOUBLE_EQ(J[c][plus], -b) << "trial " << trial << " row " << c;
+        EXPECT_DOUBLE_EQ(J[c][plus + 4], b) << "trial " << trial << " row " << c;
+        if (k > 0 || r < 24) {
+          EXPECT_GT(b, 0.0);
+        }
+      }
+    }
     std::vector<double> gp(static_cast<std::size_t>(m)), gm(gp);
     for (int j = 0; j < n; ++j) {
       const auto jj = static_cast<std::size_t>(j);
@@ -181,7 +202,28 @@ TEST(HorizonProblem, SparsityIsBandedByStepAndLinearInTheSteps) {
       EXPECT_GE(hr[kk], hc[kk]) << "lower triangle";
       EXPECT_TRUE(hseen.insert({hr[kk], hc[kk]}).second) << "duplicate Hessian entry";
       EXPECT_LE(hr[kk] / kHorizonVars - hc[kk] / kHorizonVars, 1);
+      EXPECT_LT(hr[kk] % kHorizonVars, kHorizonSlack) << "the slacks enter linearly";
+      EXPECT_LT(hc[kk] % kHorizonVars, kHorizonSlack) << "the slacks enter linearly";
     }
+    // Slacks: only in their own step's soft rows, two a row (none in step 0's unbounded rate
+    // and acceleration rows); every soft row has both of its own.
+    for (int k = 0; k < nnz; ++k) {
+      const auto kk = static_cast<std::size_t>(k);
+      const int lc = c[kk] % kHorizonVars, row = r[kk] % kHorizonRows;
+      if (lc < kHorizonSlack) continue;
+      EXPECT_EQ(c[kk] / kHorizonVars, r[kk] / kHorizonRows);
+      const int g = (lc - kHorizonSlack) / 8, i = (lc - kHorizonSlack) % 4;
+      EXPECT_EQ(row, 20 + 4 * g + i) << "slack " << lc << " in row " << row;
+      EXPECT_FALSE(r[kk] / kHorizonRows == 0 && row >= 24);
+    }
+    for (int k = 0; k < N; ++k)
+      for (int row = 20; row < kHorizonRows; ++row) {
+        if (k == 0 && row >= 24) continue;
+        const int g = (row - 20) / 4, i = (row - 20) % 4;
+        const int plus = kHorizonVars * k + kHorizonSlack + 8 * g + i;
+        EXPECT_TRUE(seen.count({kHorizonRows * k + row, plus}));
+        EXPECT_TRUE(seen.count({kHorizonRows * k + row, plus + 4}));
+      }
     // Every structural zero is a zero: the dense Jacobian at a random point has no entry
     // outside the pattern (the finite-difference test compares the values).
     const std::vector<double> x = test::randomPoint(rng, p.variables());
@@ -321,4 +363,52 @@ TEST(HorizonSolvers, IpoptReusedOnANewProgramSolvesItAsAFreshSolver) {
   EXPECT_LE(p2.maxViolation(xr.data()), 1e-7);
   for (std::size_t j = 0; j < xr.size(); ++j) EXPECT_NEAR(xr[j], xf[j], 1e-9) << j;
   EXPECT_GE(xr[7], 0.01 - 1e-9);  // step 0 in the second program's arcs
+}
+
+// The soft rows: from a previous command above v_max (the drive rows cannot brake it to v_max
+// in one step) and step-0 arcs that force a steering rate of 10 rad/s (limit 1: the next
+// step's acceleration row cannot take it back), the hard program is infeasible; the soft one
+// is solved by Ipopt, with the slacks taking up the excess and the hard speed, friction and
+// range bounds met. From a feasible state (turningCase) the slacks are zero. (NLopt's SLSQP,
+// not a default for the horizon, ended 0.006 off feasible here.)
+TEST(HorizonSolvers, SoftRowsSolveFromAStateBeyondTheLimits) {
+  SolverSettings s;
+  s.max_iterations = 200;
+  s.max_cpu_time = 10.0;
+  for (int N : {3, 11}) {
+    HorizonData d = turningCase(N);
+    for (std::size_t i = 0; i < kWheels; ++i) {
+      d.V_prev[i] = 1.5;  // v_max 1
+      d.delta_prev[i] = 0.0;
+      d.first_lo[i] = 0.2 - 1e-3;  // 10 rad/s over the 0.02 s of step 0
+      d.first_hi[i] = 0.2 + 1e-3;
+    }
+    const HorizonProblem p(d);
+    auto ipopt = makeIpoptStepSolver(s);
+    std::vector<double> x = straightStart(d);
+    EXPECT_TRUE(ipopt->solve(p, x.data()).converged) << N;
+    EXPECT_LE(p.maxViolation(x.data()), 1e-7) << N;
+    EXPECT_GT(p.maxSlack(x.data()), 1.0) << N;
+    // Without its slacks the solution breaks the hard rows: braking 0.5 m/s in step 0
+    // (0.03 m/s allowed) and turning at 10 rad/s.
+    std::vector<double> hard = x;
+    for (int k = 0; k < N; ++k)
+      for (int j = kHorizonSlack; j < kHorizonVars; ++j)
+        hard[static_cast<std::size_t>(kHorizonVars * k + j)] = 0.0;
+    EXPECT_GT(p.maxViolation(hard.data()), 0.1) << N;
+    // The hard rows hold: the speed (rows 12..15) and friction (16..19) of every step.
+    std::vector<double> g(static_cast<std::size_t>(p.constraints()));
+    p.constraintValues(x.data(), g.data());
+    for (int k = 0; k < N; ++k)
+      for (int r = 12; r < 20; ++r)
+        EXPECT_LE(g[static_cast<std::size_t>(kHorizonRows * k + r)], 1.0 + 1e-6) << N;
+  }
+  for (int N : {3, 11}) {  // feasible: the slacks vanish
+    const HorizonData d = turningCase(N);
+    const HorizonProblem p(d);
+    auto ipopt = makeIpoptStepSolver(s);
+    std::vector<double> x = straightStart(d);
+    EXPECT_TRUE(ipopt->solve(p, x.data()).converged) << N;
+    EXPECT_LE(p.maxSlack(x.data()), 1e-6) << N;
+  }
 }
