@@ -11,7 +11,7 @@ namespace fourws::tracking::detail {
 namespace {
 
 constexpr double kInfBound = 1e19;  // Ipopt's "no bound"
-constexpr int V = kHorizonVars;
+constexpr int V = kHorizonVars;  // a step's variables before its slacks
 constexpr int kSlots = 8;
 constexpr int kTerms = 4;  // objective terms per step (see termValue)
 
@@ -20,13 +20,13 @@ using std::sin;
 using std::sqrt;
 
 // Offsets of a step's variables.
-constexpr int kC = 0, kS = 3, kPose = 4, kDelta = 7, kSlack = kHorizonSlack;
+constexpr int kC = 0, kS = 3, kPose = 4, kDelta = 7;
 constexpr int kFirstSoftRow = 20;  // rows 20..31 are soft (horizon_problem.hpp)
 
 // Slack variable of soft row m (20..31) of step k: sigma+ (minus = false) or sigma-.
 int slackVar(int k, int m, bool minus) {
   const int g = (m - kFirstSoftRow) / 4, i = (m - kFirstSoftRow) % 4;
-  return V * k + kSlack + 8 * g + (minus ? 4 : 0) + i;
+  return horizonOffset(k) + V + 8 * g + (minus ? 4 : 0) + i;
 }
 
 // The values a row or an objective term reads, in its own order: variable `var[j]`, or the
@@ -42,7 +42,7 @@ struct Slots {
   }
 };
 
-int at(int k, int offset) { return V * k + offset; }
+int at(int k, int offset) { return horizonOffset(k) + offset; }
 
 void rowBounds(const HorizonData& d, int c, double& lower, double& upper);
 int rowSlacks(const HorizonData& d, int c, int* var, double* coef);
@@ -253,13 +253,12 @@ bool isPose(int l) { return l >= kPose && l < kDelta; }
 bool diagonalCoupled(int li, int lj) {
   if (isMotion(li) && isMotion(lj)) return true;
   if (isPose(li) && isPose(lj)) return true;
-  if (li >= kSlack) return false;  // the slacks enter linearly
   if (li >= kDelta) return lj == li || (lj < kS);
   return false;
 }
 bool offCoupled(int li, int lj) {
   if (isMotion(li)) return isMotion(lj) || lj == kPose + 2;
-  return li >= kDelta && li < kSlack && lj == li;
+  return li >= kDelta && lj == li;
 }
 
 // Offsets of the entries of a step's block in hessianStructure's order (-1: not in the
@@ -283,8 +282,9 @@ const HessianLayout kLayout;
 // Position of the Hessian entry (i, j), i >= j, in hessianStructure's order (-1: outside the
 // pattern, a structural zero).
 int hessianIndex(int i, int j) {
-  const int ki = i / V, kj = j / V;
-  const auto li = static_cast<std::size_t>(i % V), lj = static_cast<std::size_t>(j % V);
+  const int ki = horizonStepOf(i), kj = horizonStepOf(j);
+  const auto li = static_cast<std::size_t>(i - horizonOffset(ki));
+  const auto lj = static_cast<std::size_t>(j - horizonOffset(kj));
   const int base = ki == 0 ? 0 : kLayout.diagonal + (ki - 1) * (kLayout.diagonal + kLayout.off);
   const int at = ki == kj ? kLayout.at[0][li][lj] : kLayout.at[1][li][lj];
   return at < 0 ? -1 : base + at;
@@ -330,14 +330,14 @@ int HorizonProblem::dependencies(int c, int* vars) const {
 double HorizonProblem::maxSlack(const double* x) const {
   double m = 0.0;
   for (int k = 0; k < d_.steps; ++k)
-    for (int j = kSlack; j < V; ++j) m = std::max(m, x[V * k + j]);
+    for (int j = 0; j < horizonSlacks(k); ++j) m = std::max(m, x[at(k, V + j)]);
   return m;
 }
 
 void HorizonProblem::variableBounds(double* lower, double* upper) const {
   for (int k = 0; k < d_.steps; ++k) {
-    double* lo = lower + V * k;
-    double* hi = upper + V * k;
+    double* lo = lower + horizonOffset(k);
+    double* hi = upper + horizonOffset(k);
     for (int j = 0; j < 3; ++j) {
       lo[kC + j] = -d_.chart_bound;
       hi[kC + j] = d_.chart_bound;
@@ -346,9 +346,9 @@ void HorizonProblem::variableBounds(double* lower, double* upper) const {
     }
     lo[kS] = -d_.speed_bound;
     hi[kS] = d_.speed_bound;
-    for (int j = kSlack; j < V; ++j) {
+    for (int j = V; j < V + horizonSlacks(k); ++j) {
       lo[j] = 0.0;
-      hi[j] = k == 0 && j >= kSlack + 8 ? 0.0 : kInfBound;  // step 0: drive slacks only
+      hi[j] = kInfBound;
     }
     for (std::size_t i = 0; i < kWheels; ++i) {
       lo[kDelta + static_cast<int>(i)] = k == 0 ? d_.first_lo[i] : d_.range_lo;
@@ -404,7 +404,7 @@ void rowBounds(const HorizonData& d_, int c, double& lower, double& upper) {
 // acceleration rows).
 int rowSlacks(const HorizonData& d, int c, int* var, double* coef) {
   const int k = c / kHorizonRows, m = c % kHorizonRows;
-  if (m < kFirstSoftRow || (k == 0 && m >= 24)) return 0;
+  if (m < kFirstSoftRow || k >= kSoftSteps || (k == 0 && m >= 24)) return 0;
   double lo = 0.0, hi = 0.0;
   rowBounds(d, c, lo, hi);
   var[0] = slackVar(k, m, false);
@@ -422,7 +422,7 @@ double slackGradient(const HorizonData& d) { return d.slack_weight / kSlackUnit;
 double HorizonProblem::objective(const double* x) const {
   double J = 0.0;
   for (int k = 0; k < d_.steps; ++k)
-    for (int j = kSlack; j < V; ++j) J += slackGradient(d_) * x[V * k + j];
+    for (int j = 0; j < horizonSlacks(k); ++j) J += slackGradient(d_) * x[at(k, V + j)];
   Slots s;
   for (int k = 0; k < d_.steps; ++k)
     for (int t = 0; t < kTerms; ++t) {
@@ -435,7 +435,7 @@ double HorizonProblem::objective(const double* x) const {
 void HorizonProblem::gradient(const double* x, double* grad) const {
   std::fill(grad, grad + variables(), 0.0);
   for (int k = 0; k < d_.steps; ++k)
-    for (int j = kSlack; j < V; ++j) grad[V * k + j] = slackGradient(d_);
+    for (int j = 0; j < horizonSlacks(k); ++j) grad[at(k, V + j)] = slackGradient(d_);
   Slots s;
   for (int k = 0; k < d_.steps; ++k)
     for (int t = 0; t < kTerms; ++t) {
@@ -506,15 +506,15 @@ void HorizonProblem::hessianStructure(int* rows, int* cols) const {
     for (int i = 0; i < V; ++i)
       for (int j = 0; j <= i; ++j)
         if (diagonalCoupled(i, j)) {
-          rows[n] = V * k + i;
-          cols[n++] = V * k + j;
+          rows[n] = at(k, i);
+          cols[n++] = at(k, j);
         }
     if (k == 0) continue;
     for (int i = 0; i < V; ++i)
       for (int j = 0; j < V; ++j)
         if (offCoupled(i, j)) {
-          rows[n] = V * k + i;
-          cols[n++] = V * (k - 1) + j;
+          rows[n] = at(k, i);
+          cols[n++] = at(k - 1, j);
         }
   }
 }
@@ -575,13 +575,13 @@ double HorizonProblem::maxViolation(const double* x) const {
 }
 
 double HorizonProblem::firstStepViolation(const double* x) const {
-  return violation(*this, x, kHorizonRows, kHorizonVars);
+  return violation(*this, x, kHorizonRows, horizonOffset(1));
 }
 
 void propagatePoses(const HorizonData& d, double* x) {
   double px = d.start.x, py = d.start.y, yaw = d.start.yaw;
   for (int k = 0; k < d.steps; ++k) {
-    double* v = x + V * k;
+    double* v = x + horizonOffset(k);
     const double h = d.h[static_cast<std::size_t>(k)];
     const double om = v[kS] * v[kC + 2] / d.p;
     const double mid = yaw + 0.5 * h * om;

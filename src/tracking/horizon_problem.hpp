@@ -2,7 +2,8 @@
 // The receding-horizon program of the optimizing tracker (internal).
 //
 // N steps; step 0 lasts one control period, the others horizon_dt each. Multiple shooting:
-// step k's variables (kHorizonVars of them, at kHorizonVars * k) are its motion in the chart
+// step k's variables (kHorizonVars of them, then its slacks; from horizonOffset(k)) are its
+// motion in the chart
 // of step_problem.hpp (c_x, c_y, c_w, s: twist s (c_x, c_y, c_w / p)), the pose at its end
 // (X, Y, Theta), the constrained algorithm's steering angle of each wheel at it (delta_1..4),
 // and the slacks of its soft rows (below), so that every constraint and every objective term
@@ -26,16 +27,18 @@
 //             <= accel_max (h_k + h_{k-1}) / 2              (steering acceleration; at k = 0
 //           against the previous command's rate, over h_0; at k = 0 both unbounded: the
 //           arcs of step 0 hold them)
-// Soft rows: 20..31 (drive acceleration, steering rate and acceleration) each get two slacks
-// sigma+, sigma- >= 0 (variables 11..34 of the step: 11 + 8 g + 4 j + i for group g = drive,
-// rate, acceleration, j = 0 for sigma+ and 1 for sigma-, wheel i): the row reads
-// r + b (sigma- - sigma+) / kSlackUnit with b its bound (so a slack is an excess relative to
-// the bound, in units of 1 / kSlackUnit), and the objective adds
-// slack_weight / kSlackUnit * sum sigma: an exact L1 penalty, so that the program is feasible
-// from any previous command and measured angles (step 0's arcs), and equals the hard program
-// wherever that is feasible and slack_weight exceeds its multipliers. At k = 0 the rate and
-// acceleration slacks are fixed at 0 (those rows are unbounded there). The speed and friction
-// rows stay hard: with the drive rows soft, s = 0 always meets them.
+// Soft rows: in the first kSoftSteps steps, the bounded rows of 20..31 (drive acceleration;
+// steering rate and acceleration from step 1) each get two slacks sigma+, sigma- >= 0 (after
+// the step's kHorizonVars: 8 g + 4 j + i for group g = drive, rate, acceleration, j = 0 for
+// sigma+ and 1 for sigma-, wheel i): the row reads r + b (sigma- - sigma+) / kSlackUnit with b
+// its bound (a slack is an excess relative to the bound, in units of 1 / kSlackUnit), and the
+// objective adds slack_weight / kSlackUnit * sum sigma, an exact L1 penalty: the program
+// equals the hard one wherever that is feasible and slack_weight exceeds its multipliers, and
+// is feasible from any previous command and measured angles for which step 0's hard rows are
+// (its alignment in the steering arcs): standing at step 0's ICR from step 1 on then meets
+// every hard row. Two soft steps are the fewest that do: step 1's acceleration row holds step
+// 0's rate, which the arcs may force beyond what one step can take back. The speed and
+// friction rows stay hard (with the drive rows soft, s = 0 meets them).
 // Bounds: delta_i in the steering range; at k = 0 in the arc enforceLimits allows (rate,
 // lead, acceleration: command_limits.hpp), so that the first step is sent unclamped.
 // Objective: per step the pose error against the timed target (cross-track, along-track,
@@ -55,9 +58,20 @@
 
 namespace fourws::tracking::detail {
 
-inline constexpr int kHorizonVars = 35;
-/// Variables of a step before its slacks (motion, pose, angles).
-inline constexpr int kHorizonSlack = 11;
+inline constexpr int kHorizonVars = 11;  ///< a step's variables before its slacks
+/// Steps with slacks: 8 at step 0 (drive rows), 24 at step 1.
+inline constexpr int kSoftSteps = 2;
+constexpr int horizonSlacks(int k) { return k == 0 ? 8 : k < kSoftSteps ? 24 : 0; }
+/// Index of step k's first variable (k = steps: the number of variables).
+constexpr int horizonOffset(int k) {
+  return kHorizonVars * k + (k >= 1 ? 8 : 0) + (k >= 2 ? 24 : 0);
+}
+/// The step whose block holds variable j.
+constexpr int horizonStepOf(int j) {
+  if (j < horizonOffset(1)) return 0;
+  if (j < horizonOffset(2)) return 1;
+  return 2 + (j - horizonOffset(2)) / kHorizonVars;
+}
 /// A slack of 1 is an excess of 1 / kSlackUnit of its row's bound (keeps the objective's
 /// gradient in the slacks at slack_weight / kSlackUnit, within Ipopt's gradient scaling).
 inline constexpr double kSlackUnit = 100.0;
@@ -94,7 +108,7 @@ class HorizonProblem final : public Program {
   /// `data` must outlive the problem.
   explicit HorizonProblem(const HorizonData& data) : d_(data) {}
   const HorizonData& data() const { return d_; }
-  int variables() const override { return kHorizonVars * d_.steps; }
+  int variables() const override { return horizonOffset(d_.steps); }
   int constraints() const override { return kHorizonRows * d_.steps; }
   void variableBounds(double* lower, double* upper) const override;
   void constraintBounds(double* lower, double* upper) const override;

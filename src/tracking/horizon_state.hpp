@@ -11,7 +11,7 @@ namespace fourws::tracking::detail {
 struct HorizonState {
   explicit HorizonState(int steps) {
     data.resize(steps);
-    const auto n = static_cast<std::size_t>(kHorizonVars * steps);
+    const auto n = static_cast<std::size_t>(horizonOffset(steps));
     x.assign(n, 0.0);
     start.assign(n, 0.0);
     plan.assign(n, 0.0);

@@ -28,7 +28,6 @@ constexpr double kNoBound = 1e19;
 // every step (the warm start's s = 0) Ipopt took 12-25 iterations on corner_90, point_turn_go
 // and u_turn (kinematic plant, ideal sensors), one of them at the iteration limit.
 void coldSpeeds(const detail::HorizonData& d, double* x) {
-  const int V = detail::kHorizonVars;
   double num = 0.0, den = 0.0, nmax = 1e-9;
   for (std::size_t i = 0; i < kWheels; ++i) {
     const Eigen::Vector2d& P = d.wheel[i];
@@ -39,7 +38,7 @@ void coldSpeeds(const detail::HorizonData& d, double* x) {
   }
   double s_prev = den > 1e-12 ? num / den : 0.0;
   for (int k = 0; k < d.steps; ++k) {
-    double* xk = x + V * k;
+    double* xk = x + detail::horizonOffset(k);
     const Eigen::Vector3d c(xk[0], xk[1], xk[2]);
     nmax = 1e-9;
     for (std::size_t i = 0; i < kWheels; ++i) {
@@ -139,14 +138,14 @@ void OptimizingTracker::warmStartHorizon(double* x) {
   detail::HorizonState& H = *horizon_;
   detail::HorizonData& d = H.data;
   auto& plane = d.plane;
-  const int n = d.steps, V = detail::kHorizonVars;
+  const int n = d.steps, V = detail::kHorizonVars;  // (a step's variables before its slacks)
   const double f = std::clamp(config_.dt / config_.solver.horizon_dt, 0.0, 1.0);
   for (int k = 0; k < n; ++k) {
     Eigen::Vector3d c = prev_chart_;
     double s = 0.0;
-    const double* src = H.plan.data() + V * k;
+    const double* src = H.plan.data() + detail::horizonOffset(k);
     if (H.plan_valid) {
-      const double* next = H.plan.data() + V * std::min(k + 1, n - 1);
+      const double* next = H.plan.data() + detail::horizonOffset(std::min(k + 1, n - 1));
       c = (1.0 - f) * Eigen::Vector3d(src[0], src[1], src[2]) +
           f * Eigen::Vector3d(next[0], next[1], next[2]);
       s = (1.0 - f) * src[3] + f * next[3];
@@ -154,12 +153,13 @@ void OptimizingTracker::warmStartHorizon(double* x) {
     const double norm = c.norm();
     if (!(norm > 1e-9)) c = prev_chart_.normalized(); else { s *= norm; c /= norm; }
     plane[static_cast<std::size_t>(k)] = c;
-    double* xk = x + V * k;
+    double* xk = x + detail::horizonOffset(k);
     xk[0] = c.x();
     xk[1] = c.y();
     xk[2] = c.z();
     xk[3] = s;
-    std::fill(xk + detail::kHorizonSlack, xk + V, 0.0);  // (so the shifted plan is checked hard)
+    // Slacks at 0 (so that the shifted plan is checked against the hard rows).
+    std::fill(xk + V, xk + V + detail::horizonSlacks(k), 0.0);
     for (int i = 0; i < kWheels; ++i) {
       const auto ii = static_cast<std::size_t>(i);
       const Eigen::Vector2d w = d.branch[ii] * detail::chartWheelVelocity(config_.geometry, i, c);

@@ -126,20 +126,21 @@ TEST(HorizonProblem, DerivativesMatchFiniteDifferences) {
     // bound / kSlackUnit, opposite signs (the finite differences below check the values).
     std::vector<double> lo(static_cast<std::size_t>(m)), hi(lo);
     p.constraintBounds(lo.data(), hi.data());
-    for (int k = 0; k < N; ++k) {
-      for (int j = kHorizonSlack; j < kHorizonVars; ++j)
-        EXPECT_DOUBLE_EQ(grad[static_cast<std::size_t>(kHorizonVars * k + j)],
+    EXPECT_EQ(n, kHorizonVars * N + 32);  // 8 slacks at step 0, 24 at step 1
+    for (int k = 0; k < std::min(N, kSoftSteps); ++k) {
+      EXPECT_EQ(horizonOffset(k + 1) - horizonOffset(k), kHorizonVars + horizonSlacks(k));
+      for (int j = 0; j < horizonSlacks(k); ++j)
+        EXPECT_DOUBLE_EQ(grad[static_cast<std::size_t>(horizonOffset(k) + kHorizonVars + j)],
                          d.slack_weight / kSlackUnit);
-      for (int r = 20; r < kHorizonRows; ++r) {
+      for (int r = 20; r < (k == 0 ? 24 : kHorizonRows); ++r) {
         const auto c = static_cast<std::size_t>(kHorizonRows * k + r);
         const int g = (r - 20) / 4, i = (r - 20) % 4;
-        const auto plus = static_cast<std::size_t>(kHorizonVars * k + kHorizonSlack + 8 * g + i);
-        const double b = k == 0 && r >= 24 ? 0.0 : hi[c] / kSlackUnit;
+        const auto plus =
+            static_cast<std::size_t>(horizonOffset(k) + kHorizonVars + 8 * g + i);
+        const double b = hi[c] / kSlackUnit;
+        EXPECT_GT(b, 0.0);
         EXPECT_DOUBLE_EQ(J[c][plus], -b) << "trial " << trial << " row " << c;
         EXPECT_DOUBLE_EQ(J[c][plus + 4], b) << "trial " << trial << " row " << c;
-        if (k > 0 || r < 24) {
-          EXPECT_GT(b, 0.0);
-        }
       }
     }
     std::vector<double> gp(static_cast<std::size_t>(m)), gm(gp);
@@ -189,7 +190,7 @@ TEST(HorizonProblem, SparsityIsBandedByStepAndLinearInTheSteps) {
       if (k > 0) {
         EXPECT_LE(r[kk - 1], r[kk]) << "rows listed in order";
       }
-      const int row_step = r[kk] / kHorizonRows, col_step = c[kk] / kHorizonVars;
+      const int row_step = r[kk] / kHorizonRows, col_step = horizonStepOf(c[kk]);
       EXPECT_LE(col_step, row_step);
       EXPECT_GE(col_step, row_step - 2);  // the steering acceleration reaches two steps back
     }
@@ -201,26 +202,30 @@ TEST(HorizonProblem, SparsityIsBandedByStepAndLinearInTheSteps) {
       const auto kk = static_cast<std::size_t>(k);
       EXPECT_GE(hr[kk], hc[kk]) << "lower triangle";
       EXPECT_TRUE(hseen.insert({hr[kk], hc[kk]}).second) << "duplicate Hessian entry";
-      EXPECT_LE(hr[kk] / kHorizonVars - hc[kk] / kHorizonVars, 1);
-      EXPECT_LT(hr[kk] % kHorizonVars, kHorizonSlack) << "the slacks enter linearly";
-      EXPECT_LT(hc[kk] % kHorizonVars, kHorizonSlack) << "the slacks enter linearly";
+      EXPECT_LE(horizonStepOf(hr[kk]) - horizonStepOf(hc[kk]), 1);
+      EXPECT_LT(hr[kk] - horizonOffset(horizonStepOf(hr[kk])), kHorizonVars)
+          << "the slacks enter linearly";
+      EXPECT_LT(hc[kk] - horizonOffset(horizonStepOf(hc[kk])), kHorizonVars)
+          << "the slacks enter linearly";
     }
     // Slacks: only in their own step's soft rows, two a row (none in step 0's unbounded rate
-    // and acceleration rows); every soft row has both of its own.
+    // and acceleration rows, none after step 1); every soft row has both of its own.
     for (int k = 0; k < nnz; ++k) {
       const auto kk = static_cast<std::size_t>(k);
-      const int lc = c[kk] % kHorizonVars, row = r[kk] % kHorizonRows;
-      if (lc < kHorizonSlack) continue;
-      EXPECT_EQ(c[kk] / kHorizonVars, r[kk] / kHorizonRows);
-      const int g = (lc - kHorizonSlack) / 8, i = (lc - kHorizonSlack) % 4;
+      const int step = horizonStepOf(c[kk]), row = r[kk] % kHorizonRows;
+      const int lc = c[kk] - horizonOffset(step);
+      if (lc < kHorizonVars) continue;
+      EXPECT_LT(step, kSoftSteps);
+      EXPECT_EQ(step, r[kk] / kHorizonRows);
+      const int g = (lc - kHorizonVars) / 8, i = (lc - kHorizonVars) % 4;
       EXPECT_EQ(row, 20 + 4 * g + i) << "slack " << lc << " in row " << row;
-      EXPECT_FALSE(r[kk] / kHorizonRows == 0 && row >= 24);
+      EXPECT_FALSE(step == 0 && row >= 24);
     }
-    for (int k = 0; k < N; ++k)
+    for (int k = 0; k < kSoftSteps; ++k)
       for (int row = 20; row < kHorizonRows; ++row) {
         if (k == 0 && row >= 24) continue;
         const int g = (row - 20) / 4, i = (row - 20) % 4;
-        const int plus = kHorizonVars * k + kHorizonSlack + 8 * g + i;
+        const int plus = horizonOffset(k) + kHorizonVars + 8 * g + i;
         EXPECT_TRUE(seen.count({kHorizonRows * k + row, plus}));
         EXPECT_TRUE(seen.count({kHorizonRows * k + row, plus + 4}));
       }
@@ -283,10 +288,10 @@ HorizonData turningCase(int steps) {
 }
 
 std::vector<double> straightStart(const HorizonData& d) {
-  std::vector<double> x(static_cast<std::size_t>(kHorizonVars * d.steps), 0.0);
+  std::vector<double> x(static_cast<std::size_t>(horizonOffset(d.steps)), 0.0);
   for (int k = 0; k < d.steps; ++k) {
-    x[static_cast<std::size_t>(kHorizonVars * k)] = 1.0;
-    x[static_cast<std::size_t>(kHorizonVars * k + 3)] = 0.5;
+    x[static_cast<std::size_t>(horizonOffset(k))] = 1.0;
+    x[static_cast<std::size_t>(horizonOffset(k) + 3)] = 0.5;
   }
   propagatePoses(d, x.data());
   return x;
@@ -312,7 +317,7 @@ TEST(HorizonSolvers, IpoptAndNloptSolveFeasibly) {
                 1e-3 * (1.0 + std::abs(p.objective(xi.data()))))
         << N;
     // The steering turns left, by no more than the rate allows.
-    const double d1 = xi[static_cast<std::size_t>(kHorizonVars * (N - 1) + 7)];
+    const double d1 = xi[static_cast<std::size_t>(horizonOffset(N - 1) + 7)];
     EXPECT_GT(d1, 0.05) << N;
     EXPECT_LE(d1, 0.02 + d.rate_max * 0.1 * (N - 1) + 1e-6) << N;
   }
@@ -323,7 +328,7 @@ TEST(HorizonProblem, FirstStepViolationSeesOnlyStepZero) {
   const HorizonProblem p(d);
   std::vector<double> x = straightStart(d);
   EXPECT_LE(p.firstStepViolation(x.data()), 1e-12);
-  x[static_cast<std::size_t>(kHorizonVars * 3 + 7)] = 3.0;  // last step out of the range
+  x[static_cast<std::size_t>(horizonOffset(3) + 7)] = 3.0;  // last step out of the range
   EXPECT_LE(p.firstStepViolation(x.data()), 1e-12);
   EXPECT_GT(p.maxViolation(x.data()), 1.0);
   x[7] = 0.1;  // step 0 outside its arc (and off its wheel's line, beyond rate and accel)
@@ -392,9 +397,9 @@ TEST(HorizonSolvers, SoftRowsSolveFromAStateBeyondTheLimits) {
     // Without its slacks the solution breaks the hard rows: braking 0.5 m/s in step 0
     // (0.03 m/s allowed) and turning at 10 rad/s.
     std::vector<double> hard = x;
-    for (int k = 0; k < N; ++k)
-      for (int j = kHorizonSlack; j < kHorizonVars; ++j)
-        hard[static_cast<std::size_t>(kHorizonVars * k + j)] = 0.0;
+    for (int k = 0; k < kSoftSteps; ++k)
+      for (int j = 0; j < horizonSlacks(k); ++j)
+        hard[static_cast<std::size_t>(horizonOffset(k) + kHorizonVars + j)] = 0.0;
     EXPECT_GT(p.maxViolation(hard.data()), 0.1) << N;
     // The hard rows hold: the speed (rows 12..15) and friction (16..19) of every step.
     std::vector<double> g(static_cast<std::size_t>(p.constraints()));
