@@ -21,6 +21,7 @@ constexpr double kDriveSlack = 1e-5;
 // tolerance (1e-7), so the command's angle (from the chart) may differ from delta_0 by that.
 constexpr double kArcInset = 1e-6;
 constexpr double kNoBound = 1e19;
+constexpr double kShortSteps = 2.0;  // the short program's default steps (TrackerConfig)
 
 // A cold start (no plan: the first step, after a re-steer or a geometric fallback) at the
 // reference's speed along each step's direction, ramped from the previous command's wheel
@@ -117,6 +118,12 @@ void OptimizingTracker::setUpHorizon(const TrackerInput& in) {
   d.start = in.pose;
   d.chart_prev = prev_chart_;
   d.weights = config_.weights;
+  // The twist (speed) error: weights.twist shared by the horizon's steps as by the short
+  // program's two, so that it pulls no harder against the pose error over the horizon.
+  // Measured (bench track, h11): with weights.twist on every step the speed term held a steady
+  // offset (circle_1m, kinematic plant, ideal sensors: 0.18 mm against h0's 0.05 mm; with
+  // twist 0 both 0.06 mm), and the horizon was worse than h0 on most analytic paths.
+  d.weights.twist = config_.weights.twist * kShortSteps / n;
   d.speed_bound = 4.0 * lim.v_max;
   d.pose_bound = kNoBound;
   for (std::size_t i = 0; i < kWheels; ++i) {
