@@ -351,8 +351,7 @@ class Search {
         mo.flip[i][static_cast<std::size_t>(bit)] = flip;
         mo.fits[i][static_cast<std::size_t>(bit)] = singular || (x <= hi_ + hyst && x >= lo_ - hyst);
         if (margin_on_ && !singular)
-          mo.depth[i][static_cast<std::size_t>(bit)] =
-              std::min(1.5, std::max({x - (hi_ - p_.range_margin), lo_ + p_.range_margin - x, 0.0}) / p_.range_margin);
+          mo.depth[i][static_cast<std::size_t>(bit)] = rangeMarginDepth(x, lo_, hi_, p_.range_margin);
       }
     }
     return mo;

@@ -244,11 +244,9 @@ PlanResult PathPlanner::plan(const PlanRequest& original, std::stop_token cancel
       sized = true;
       const auto* path = pdef->getSolutionPath() ? pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>() : nullptr;
       if (!path) return;
-      double length = 0.0;
-      for (std::size_t i = 1; i < path->getStateCount(); ++i) {
-        const Pose2 a = detail::toPose(path->getState(i - 1)), b = detail::toPose(path->getState(i));
-        length += std::hypot(b.x - a.x, b.y - a.y);
-      }
+      std::vector<Pose2> poses;
+      for (std::size_t i = 0; i < path->getStateCount(); ++i) poses.push_back(detail::toPose(path->getState(i)));
+      const double length = detail::translationLength(poses);
       const double need = std::min(0.8 * request.time_budget, kHeadingSecondsPerPose * length / request.interpolation_spacing);
       if (need > heading_reserve) {
         const double half = t_setup + 0.5 * plan_until;

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <unordered_map>
 
+#include "fourws/planning/heading_profile.hpp"
 #include "fourws/planning/pose_path_check.hpp"
 #include "fourws/tracking/reference_trajectory.hpp"
 
@@ -82,7 +83,7 @@ double objectiveOf(const tracking::ReferenceTrajectory* ref, const tracking::Tra
       const double b = branch[k] < 0.0 ? -1.0 : 1.0;
       if (b * u[k].x() >= n * inner_cos) continue;  // within [-inner, inner], inside [lo, hi]
       const double a = std::atan2(b * u[k].y(), b * u[k].x());
-      depth = std::max(depth, std::min(1.5, std::max({a - hi, lo - a, 0.0}) / m));
+      depth = std::max(depth, planning::rangeMarginDepth(a, config.limits.commandMin(), config.limits.commandMax(), m));
     }
     cost += options.margin_weight * depth * ell / v;
   }

@@ -363,40 +363,38 @@ void HorizonProblem::constraintBounds(double* lower, double* upper) const {
 
 namespace {
 
-void rowBounds(const HorizonData& d_, int c, double& lower, double& upper) {
-  {
-    const int k = c / kHorizonRows, m = c % kHorizonRows;
-    const double h = d_.h[static_cast<std::size_t>(k)];
-    double lo = 0.0, hi = 0.0;
-    if (m == 0) {
-      lo = hi = 1.0;
-    } else if (m <= 7) {
-      lo = hi = 0.0;
-    } else if (m <= 11) {
-      hi = kInfBound;
-    } else if (m <= 19) {
-      lo = -kInfBound;
-      hi = 1.0;
-    } else if (m <= 23) {
-      const double dv = d_.drive_accel * h;
-      hi = std::max(0.5 * dv, dv - d_.drive_slack);
-      lo = -hi;
-    } else if (k == 0) {
-      // Step 0's rate and acceleration are in its steering arcs (the variable bounds, as
-      // enforceLimits checks them): a second, parallel active constraint would make the
-      // program degenerate (measured: Ipopt then ran into its iteration limit on figure_eight).
-      lo = -kInfBound;
-      hi = kInfBound;
-    } else if (m <= 27) {
-      hi = d_.rate_max * h;
-      lo = -hi;
-    } else {
-      hi = d_.accel_max * (k == 0 ? h : 0.5 * (h + d_.h[static_cast<std::size_t>(k - 1)]));
-      lo = -hi;
-    }
-    lower = lo;
-    upper = hi;
+void rowBounds(const HorizonData& d, int c, double& lower, double& upper) {
+  const int k = c / kHorizonRows, m = c % kHorizonRows;
+  const double h = d.h[static_cast<std::size_t>(k)];
+  double lo = 0.0, hi = 0.0;
+  if (m == 0) {
+    lo = hi = 1.0;
+  } else if (m <= 7) {
+    lo = hi = 0.0;
+  } else if (m <= 11) {
+    hi = kInfBound;
+  } else if (m <= 19) {
+    lo = -kInfBound;
+    hi = 1.0;
+  } else if (m <= 23) {
+    const double dv = d.drive_accel * h;
+    hi = std::max(0.5 * dv, dv - d.drive_slack);
+    lo = -hi;
+  } else if (k == 0) {
+    // Step 0's rate and acceleration are in its steering arcs (the variable bounds, as
+    // enforceLimits checks them): a second, parallel active constraint would make the
+    // program degenerate (measured: Ipopt then ran into its iteration limit on figure_eight).
+    lo = -kInfBound;
+    hi = kInfBound;
+  } else if (m <= 27) {
+    hi = d.rate_max * h;
+    lo = -hi;
+  } else {
+    hi = d.accel_max * (k == 0 ? h : 0.5 * (h + d.h[static_cast<std::size_t>(k - 1)]));
+    lo = -hi;
   }
+  lower = lo;
+  upper = hi;
 }
 
 // The slacks of row c (var, coefficient in the row), 0 or 2 of them: b (sigma- - sigma+) /
@@ -414,10 +412,10 @@ int rowSlacks(const HorizonData& d, int c, int* var, double* coef) {
   return 2;
 }
 
-}  // namespace
-
 // The exact L1 penalty on the slacks (linear: no Hessian).
 double slackGradient(const HorizonData& d) { return d.slack_weight / kSlackUnit; }
+
+}  // namespace
 
 double HorizonProblem::objective(const double* x) const {
   double J = 0.0;

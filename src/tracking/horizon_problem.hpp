@@ -64,13 +64,15 @@ inline constexpr int kSoftSteps = 2;
 constexpr int horizonSlacks(int k) { return k == 0 ? 8 : k < kSoftSteps ? 24 : 0; }
 /// Index of step k's first variable (k = steps: the number of variables).
 constexpr int horizonOffset(int k) {
-  return kHorizonVars * k + (k >= 1 ? 8 : 0) + (k >= 2 ? 24 : 0);
+  int n = kHorizonVars * k;
+  for (int i = 0; i < k && i < kSoftSteps; ++i) n += horizonSlacks(i);
+  return n;
 }
 /// The step whose block holds variable j.
 constexpr int horizonStepOf(int j) {
-  if (j < horizonOffset(1)) return 0;
-  if (j < horizonOffset(2)) return 1;
-  return 2 + (j - horizonOffset(2)) / kHorizonVars;
+  for (int k = 0; k < kSoftSteps; ++k)
+    if (j < horizonOffset(k + 1)) return k;
+  return kSoftSteps + (j - horizonOffset(kSoftSteps)) / kHorizonVars;
 }
 /// A slack of 1 is an excess of 1 / kSlackUnit of its row's bound (keeps the objective's
 /// gradient in the slacks at slack_weight / kSlackUnit, within Ipopt's gradient scaling).

@@ -3,6 +3,7 @@
 /// Headings for planned body-origin positions: a 4WS robot chooses where it goes and where it
 /// faces separately.
 
+#include <algorithm>
 #include <limits>
 #include <string>
 #include <vector>
@@ -28,6 +29,13 @@ enum class HeadingMode {
 const char* toString(HeadingMode mode);
 /// @throws std::invalid_argument naming the bad name and the valid ones.
 HeadingMode parseHeadingMode(const std::string& name);
+
+/// How deep `angle` (rad) lies in the margin of width `margin` (> 0) inside the steering range
+/// [lo, hi]: 0 up to the margin's inner edge, 1 at the range's ends, at most 1.5 beyond them.
+/// The range-margin cost of chooseHeadings() and of fourws::refinePath().
+inline double rangeMarginDepth(double angle, double lo, double hi, double margin) {
+  return std::min(1.5, std::max({angle - (hi - margin), lo + margin - angle, 0.0}) / margin);
+}
 
 struct HeadingProblem {
   std::vector<Eigen::Vector2d> positions;  ///< body origin, consecutive points <= spacing apart
