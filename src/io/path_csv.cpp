@@ -1,14 +1,22 @@
 #include "fourws/io/path_csv.hpp"
 
 #include <fstream>
+#include <limits>
 #include <stdexcept>
 
 namespace fourws::io {
 
 void writePathCsv(std::ostream& out, const std::vector<Pose2>& path) {
-  const auto old_precision = out.precision(12);
+  // Positions to 12 significant digits; yaw exactly (round trip), since a yaw near pi
+  // rounded to 12 digits lands above pi and the reader then wraps it, with a warning.
+  const auto old_precision = out.precision();
   out << "x,y,yaw\n";
-  for (const Pose2& p : path) out << p.x << ',' << p.y << ',' << p.yaw << '\n';
+  for (const Pose2& p : path) {
+    out.precision(12);
+    out << p.x << ',' << p.y << ',';
+    out.precision(std::numeric_limits<double>::max_digits10);
+    out << p.yaw << '\n';
+  }
   out.precision(old_precision);
 }
 

@@ -5,11 +5,14 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <random>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "fourws/io/path_csv.hpp"
 #include "fourws/io/recorded_path.hpp"
 
 using fourws::Pose2;
@@ -286,6 +289,26 @@ TEST(RecordedPathProperty, RandomFilesReadBackExactly) {
     EXPECT_EQ(p.timed(), timed);
     EXPECT_NO_THROW(fourws::io::checkRecordedPathInvariants(p, o));
   }
+}
+
+// What writePathCsv writes reads back without a warning and to the same yaw, at the ends of
+// (-pi, pi] too (12 digits turned a yaw of pi into 3.14159265359, above pi: wrapped, warned).
+TEST(RecordedPathProperty, WrittenPathsReadBackWithoutWrapping) {
+  const double pi = 3.14159265358979323846;
+  std::vector<Pose2> poses{{0.0, 0.0, pi}, {0.01, 0.0, std::nextafter(pi, 0.0)},
+                           {0.02, 0.0, std::nextafter(-pi, 0.0)}, {0.03, 0.0, 0.0}};
+  std::mt19937_64 rng(20261222);
+  std::uniform_real_distribution<double> yaw(-pi, pi);
+  for (int k = 0; k < 200; ++k) poses.push_back({0.04 + 0.01 * k, 0.0, k % 2 ? yaw(rng) : pi - 1e-13 * k});
+  std::ostringstream out;
+  fourws::io::writePathCsv(out, poses);
+  RecordedPathOptions o;  // the yaw jumps between rows are not the point here
+  o.max_yaw_step = std::numeric_limits<double>::infinity();
+  const RecordedPath p = parseRecordedPath(out.str(), "written.csv", o);
+  EXPECT_EQ(p.wrapped_yaws, 0);
+  EXPECT_TRUE(p.warnings.empty()) << p.warnings.front();
+  ASSERT_EQ(p.poses.size(), poses.size());
+  for (std::size_t k = 0; k < poses.size(); ++k) EXPECT_EQ(p.poses[k].yaw, poses[k].yaw) << k;
 }
 
 // Random byte corruptions of a valid file: a path that keeps the invariants, or an

@@ -10,7 +10,8 @@
 
 namespace fourws::io {
 
-/// Writes "x,y,yaw" and one row per pose, with 12 significant digits.
+/// Writes "x,y,yaw" and one row per pose: x and y with 12 significant digits, yaw with
+/// max_digits10 (it reads back as the same double, so a yaw in (-pi, pi] stays in it).
 void writePathCsv(std::ostream& out, const std::vector<Pose2>& path);
 
 /// The same into `file` (created or replaced).
