@@ -200,8 +200,11 @@ ReferenceTrajectory ReferenceTrajectory::build(const std::vector<Pose2>& poses,
         const Eigen::Vector2d& v = wdir[j][k];
         if (forced && branch[k] != 0.0 && v.norm() > singular * scale &&
             !wantsFlip(angleIn(i, branch[k]), angleIn(i, -branch[k])) && outside(angleIn(i, -branch[k])) == 0.0 &&
-            branchRun(wdir, j, k, -branch[k]) > branchRun(wdir, j, k, branch[k])) {
-          // Look-ahead: a wheel that would flip a little later flips in this stop instead.
+            (outside(angleIn(i, branch[k])) > 0.0 ||
+             branchRun(wdir, j, k, -branch[k]) > branchRun(wdir, j, k, branch[k]))) {
+          // Look-ahead: a wheel that would flip a little later flips in this stop instead; so
+          // does one within the hysteresis outside the range, whose clamped angle would start
+          // the leg at angles no ICR gives all four wheels (the tracker could not leave them).
           branch[k] = -branch[k];
         } else if (j == 0 || branch[k] == 0.0) {
           // The constrained algorithm's choice (kinematics.md): cos >= 0 keeps the heading;

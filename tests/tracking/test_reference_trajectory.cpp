@@ -10,6 +10,8 @@
 #include "fourws/eval/suite_paths.hpp"
 #include "chart.hpp"  // src/tracking (internal)
 
+#include "band_flip_path.hpp"
+
 #include "test_support/invalid_message.hpp"
 
 using namespace fourws;
@@ -213,6 +215,32 @@ TEST(ReferenceTrajectory, CrabPastSidewaysIsAFlip) {
   for (int i = 0; i < kWheels; ++i)
     EXPECT_EQ(ref.legs()[0].branch[static_cast<std::size_t>(i)],
               -ref.legs()[1].branch[static_cast<std::size_t>(i)]);
+}
+
+// A forced flip where a second wheel of the same side is only within the hysteresis past the
+// range's end: kept on its branch, its angle was clamped at the end, and the leg started at
+// angles no ICR gives all four wheels; from rest the tracker then found no feasible step and
+// stood still for the whole leg (bench track's plan_yard_cross: 19-22 fallbacks). It flips in
+// the same stop now, and every wheel starts the leg at its angle for the leg's first motion.
+TEST(ReferenceTrajectory, ForcedFlipLeavesNoWheelClampedAtTheLegStart) {
+  const TrackerConfig c;
+  const RobotGeometry& g = c.geometry;
+  const auto ref = ReferenceTrajectory::fromPath(test::bandFlipPath(g), c);
+  ASSERT_EQ(ref.legs().size(), 2u);
+  const double lo = c.limits.commandMin(), hi = c.limits.commandMax();
+  const ReferenceLeg& leg = ref.legs()[1];
+  const Eigen::Vector3d chart = ref.segmentChart(leg.first_segment);
+  int left_flipped = 0;
+  for (int i = 0; i < kWheels; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const Eigen::Vector2d v = leg.branch[k] * detail::chartWheelVelocity(g, i, chart);
+    ASSERT_GT(v.norm(), 1e-6);
+    const double angle = std::atan2(v.y(), v.x());
+    EXPECT_LE(outside(angle, lo, hi), 1e-9) << "wheel " << i + 1 << " at " << angle;
+    EXPECT_NEAR(leg.start_delta[k], angle, 1e-9) << "wheel " << i + 1;
+    if (g.wheel(i).y() > 0.0) left_flipped += leg.branch[k] != ref.legs()[0].branch[k];
+  }
+  EXPECT_EQ(left_flipped, 2);
 }
 
 TEST(ReferenceTrajectory, TimedPathIsFollowedInTime) {

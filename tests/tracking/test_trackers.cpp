@@ -13,6 +13,8 @@
 #include "fourws/tracking/optimizing_tracker.hpp"
 #include "fourws/eval/suite_paths.hpp"
 
+#include "band_flip_path.hpp"
+
 using namespace fourws;
 using namespace fourws::tracking;
 using namespace fourws::eval;
@@ -151,6 +153,20 @@ TEST(Trackers, FlipCompletesWithoutChatter) {
   // The swerve baseline flips wheel by wheel at the edge.
   const TrackingRun s = run(TrackerKind::Swerve, p, false, 3);
   EXPECT_GE(s.metrics.flips, 4);
+}
+
+// A forced flip that left a second wheel clamped at the range's end started its leg at
+// angles no ICR gives all four wheels: from rest both trackers found no feasible step and
+// fell back until the leg's time was over (the reference now flips that wheel too).
+TEST(Trackers, ForcedFlipNextToTheRangeEndDrivesOnWithoutFallbacks) {
+  const std::vector<Pose2> p = test::bandFlipPath(uncappedConfig().geometry);
+  for (TrackerKind kind : {TrackerKind::Ipopt, TrackerKind::Nlopt}) {
+    const TrackingRun r = run(kind, p, false, 5);
+    EXPECT_TRUE(r.metrics.finished);
+    EXPECT_EQ(r.metrics.fallbacks, 0);
+    EXPECT_EQ(r.metrics.limit_violations, 0);
+    EXPECT_LT(r.metrics.max_cross_track, 0.01);
+  }
 }
 
 // A forced solver failure (one iteration allowed) falls back, is counted, and still emits only
