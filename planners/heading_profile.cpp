@@ -470,21 +470,31 @@ class Search {
 
   // The motion from node k at yaw to node k + 1 at yaw + dth, along the real positions between
   // the two nodes (a sub-sampled search skips some; a chord would cut their corners), the yaw
-  // changing in proportion: its interior states (the end states are checked as nodes).
+  // changing in proportion: its interior states, those the final check (posesFree on emit()'s
+  // poses) tests: each real step split where it rotates by more than spacing / r_c (emit), the
+  // poses in between, and each piece's interior at the motion step (posesFree). With its own
+  // pieces instead, the search passed profiles that failed the final check (measured:
+  // warehouse_aisles, every default plan of the demo fell back to the planner's headings).
   bool motionFree(std::size_t k, double yaw, double dth) const {
     const std::size_t i0 = at_[k], i1 = at_[k + 1];
-    const double span = static_cast<double>(i1 - i0);
+    const double span = static_cast<double>(i1 - i0), rot = dth / span;
+    const int m = std::max(1, static_cast<int>(std::ceil(rc_ * std::abs(rot) / (p_.spacing / stride_) - 1e-9)));
     Pose2 prev{full_[i0].x(), full_[i0].y(), yaw};
-    for (std::size_t i = i0 + 1; i <= i1; ++i) {
-      const Pose2 q{full_[i].x(), full_[i].y(), yaw + dth * static_cast<double>(i - i0) / span};
-      if (i < i1 && !c_.isFree(q)) return false;
-      const int n = motionPieces(prev, q, rc_, step_);
-      for (int m = 1; m < n; ++m) {
-        const double t = static_cast<double>(m) / n;
-        if (!c_.isFree({prev.x + t * (q.x - prev.x), prev.y + t * (q.y - prev.y), prev.yaw + t * (q.yaw - prev.yaw)}))
-          return false;
+    for (std::size_t i = i0; i < i1; ++i) {
+      const double ya = yaw + rot * static_cast<double>(i - i0);
+      for (int s = 1; s <= m; ++s) {
+        const double t = static_cast<double>(s) / m;
+        const Vec q = full_[i] + t * (full_[i + 1] - full_[i]);
+        const Pose2 b{q.x(), q.y(), ya + t * rot};
+        if ((i + 1 < i1 || s < m) && !c_.isFree(b)) return false;
+        const int n = motionPieces(prev, b, rc_, step_);
+        for (int piece = 1; piece < n; ++piece) {
+          const double u = static_cast<double>(piece) / n;
+          if (!c_.isFree({prev.x + u * (b.x - prev.x), prev.y + u * (b.y - prev.y), prev.yaw + u * (b.yaw - prev.yaw)}))
+            return false;
+        }
+        prev = b;
       }
-      prev = q;
     }
     return true;
   }

@@ -276,6 +276,46 @@ TEST(ChooseHeadings, LongMazePathsSearchedOnEveryOtherPositionAreFree) {
   }
 }
 
+// Where a step of the profile rotates by more than spacing / r_c, the output gets a pose in
+// between, which the final check tests exactly, and it tests each step's interior at the
+// motion step; the search's motion checks sampled other states, and on the warehouse its
+// profile failed its own final check (every default plan of the demo fell back to the
+// planner's headings). The search now checks the states the final check tests: a profile it
+// finds passes (the others end with "no collision-free heading profile reaches", where the
+// 2.5 deg grid has no free headings near the planner's path), free by the brute-force check.
+TEST(ChooseHeadings, FoundProfilesPassTheFinalCheck) {
+  const maps::OccupancyGrid grid = test::projectMap("warehouse");
+  const maps::Footprint fp = maps::Footprint::paperRobot();
+  const PathPlanner planner(grid, fp);
+  int found = 0;
+  for (std::uint32_t seed = 1; seed <= 6; ++seed) {
+    PlanRequest rq;
+    rq.start = {4.0, 3.35, 0.0};
+    rq.goal = {20.0, 10.95, kPi};
+    rq.planner = PlannerType::RRTConnect;
+    rq.stop_at_first_solution = true;
+    rq.heading = HeadingMode::Free;
+    rq.time_budget = 30.0;
+    rq.seed = seed;
+    const PlanResult r = planner.plan(rq);
+    ASSERT_EQ(r.status, PlanStatus::Exact) << r.message;
+    std::vector<Vec> poly;
+    for (const Pose2& w : r.waypoints) poly.emplace_back(w.x, w.y);
+    HeadingProblem p;
+    p.positions = smoothCorners(poly, planner.planningChecker());
+    p.start_yaw = rq.start.yaw;
+    p.goal_yaw = rq.goal.yaw;
+    const HeadingProfile h = chooseHeadings(p, planner.planningChecker(), planner.motionStep());
+    if (!h.ok) {
+      EXPECT_EQ(h.message.rfind("no collision-free heading profile reaches", 0), 0u) << "seed " << seed << ": " << h.message;
+      continue;
+    }
+    ++found;
+    EXPECT_TRUE(posesFreeBruteForce(grid, fp, h.poses)) << "seed " << seed;
+  }
+  EXPECT_GE(found, 3);  // seeds 1, 2 and 4
+}
+
 // Planning with each heading mode on the warehouse demo problem: paths free by brute force.
 TEST(PlanHeadings, EveryModeOnTheWarehouseIsFreeByBruteForce) {
   const maps::OccupancyGrid grid = test::projectMap("warehouse");
