@@ -239,6 +239,29 @@ TEST(ChooseHeadings, AutoKeepsTheWheelsOffTheRangeEnds) {
   EXPECT_THROW(chooseHeadings(p, c, 0.05), std::invalid_argument);
 }
 
+// The heading problem on RRTConnect's first path (deterministic for its seed) from start to
+// goal, its corners rounded; empty positions when planning failed.
+HeadingProblem firstPathProblem(const PathPlanner& planner, const Pose2& start, const Pose2& goal,
+                                std::uint32_t seed) {
+  PlanRequest rq;
+  rq.start = start;
+  rq.goal = goal;
+  rq.planner = PlannerType::RRTConnect;
+  rq.stop_at_first_solution = true;
+  rq.heading = HeadingMode::Free;
+  rq.time_budget = 30.0;
+  rq.seed = seed;
+  const PlanResult r = planner.plan(rq);
+  HeadingProblem p;
+  if (r.status != PlanStatus::Exact) return p;
+  std::vector<Vec> poly;
+  for (const Pose2& w : r.waypoints) poly.emplace_back(w.x, w.y);
+  p.positions = smoothCorners(poly, planner.planningChecker());
+  p.start_yaw = start.yaw;
+  p.goal_yaw = goal.yaw;
+  return p;
+}
+
 // The maze's planned positions (RRTConnect's first path, deterministic for its seed) are long
 // enough (over 1000) to be searched on every other position. The profile must hold at the
 // positions between the searched ones too: the motion between two searched ones runs through
@@ -249,30 +272,16 @@ TEST(ChooseHeadings, LongMazePathsSearchedOnEveryOtherPositionAreFree) {
   const maps::OccupancyGrid grid = test::projectMap("maze");
   const maps::Footprint fp = maps::Footprint::paperRobot();
   const PathPlanner planner(grid, fp);
+  const Pose2 start{0.825, 0.825, 0.0}, goal{14.325, 14.325, kPi / 2};
   for (std::uint32_t seed : {3u, 5u, 7u}) {
-    PlanRequest rq;
-    rq.start = {0.825, 0.825, 0.0};
-    rq.goal = {14.325, 14.325, kPi / 2};
-    rq.planner = PlannerType::RRTConnect;
-    rq.stop_at_first_solution = true;
-    rq.heading = HeadingMode::Free;
-    rq.time_budget = 30.0;
-    rq.seed = seed;
-    const PlanResult r = planner.plan(rq);
-    ASSERT_EQ(r.status, PlanStatus::Exact) << r.message;
-    std::vector<Vec> poly;
-    for (const Pose2& w : r.waypoints) poly.emplace_back(w.x, w.y);
-    HeadingProblem p;
-    p.positions = smoothCorners(poly, planner.planningChecker());
+    const HeadingProblem p = firstPathProblem(planner, start, goal, seed);
     ASSERT_GT(p.positions.size(), 1100u) << "seed " << seed;  // searched with a stride of 2 or more
-    p.start_yaw = rq.start.yaw;
-    p.goal_yaw = rq.goal.yaw;
     const HeadingProfile h = chooseHeadings(p, planner.planningChecker(), planner.motionStep());
     ASSERT_TRUE(h.ok) << "seed " << seed << ": " << h.message;
     EXPECT_TRUE(posesFreeBruteForce(grid, fp, h.poses)) << "seed " << seed;
     EXPECT_LE(h.flips, 20) << "seed " << seed;
-    EXPECT_NEAR(h.poses.front().x, rq.start.x, 1e-12);
-    EXPECT_NEAR(angleDiff(h.poses.back().yaw, rq.goal.yaw), 0.0, 1e-12);
+    EXPECT_NEAR(h.poses.front().x, start.x, 1e-12);
+    EXPECT_NEAR(angleDiff(h.poses.back().yaw, goal.yaw), 0.0, 1e-12);
   }
 }
 
@@ -289,22 +298,8 @@ TEST(ChooseHeadings, FoundProfilesPassTheFinalCheck) {
   const PathPlanner planner(grid, fp);
   int found = 0;
   for (std::uint32_t seed = 1; seed <= 6; ++seed) {
-    PlanRequest rq;
-    rq.start = {4.0, 3.35, 0.0};
-    rq.goal = {20.0, 10.95, kPi};
-    rq.planner = PlannerType::RRTConnect;
-    rq.stop_at_first_solution = true;
-    rq.heading = HeadingMode::Free;
-    rq.time_budget = 30.0;
-    rq.seed = seed;
-    const PlanResult r = planner.plan(rq);
-    ASSERT_EQ(r.status, PlanStatus::Exact) << r.message;
-    std::vector<Vec> poly;
-    for (const Pose2& w : r.waypoints) poly.emplace_back(w.x, w.y);
-    HeadingProblem p;
-    p.positions = smoothCorners(poly, planner.planningChecker());
-    p.start_yaw = rq.start.yaw;
-    p.goal_yaw = rq.goal.yaw;
+    const HeadingProblem p = firstPathProblem(planner, {4.0, 3.35, 0.0}, {20.0, 10.95, kPi}, seed);
+    ASSERT_GT(p.positions.size(), 1u) << "seed " << seed;
     const HeadingProfile h = chooseHeadings(p, planner.planningChecker(), planner.motionStep());
     if (!h.ok) {
       EXPECT_EQ(h.message.rfind("no collision-free heading profile reaches", 0), 0u) << "seed " << seed << ": " << h.message;
