@@ -82,7 +82,9 @@ struct TrackerConfig {
   /// A leg's wheel branch (forward/backward) is kept until its wheel needs an angle more than
   /// flip_hysteresis outside [limits.commandMin(), limits.commandMax()] (+-pi/2 for the paper
   /// robot) and its other branch is nearer to that range; then the whole robot stops and
-  /// re-steers (rad, in [0, 0.3]).
+  /// re-steers (rad, in [0, 0.3]). In that stop every wheel already outside the range (within
+  /// the hysteresis) whose other branch is inside it flips too, so that the leg starts at one
+  /// ICR's angles.
   double flip_hysteresis = degToRad(3.0);
   /// A junction of the reference whose steering angles jump by more than this stops the robot
   /// to re-steer (rad, in (0, pi]).
