@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <ctime>
 #include <set>
 #include <utility>
 #include <vector>
@@ -341,7 +342,10 @@ TEST(HorizonProblem, FirstStepViolationSeesOnlyStepZero) {
 TEST(HorizonSolvers, IpoptReusedOnANewProgramSolvesItAsAFreshSolver) {
   SolverSettings s;
   s.max_iterations = 200;
-  s.max_cpu_time = 0.1;  // less than the solves below take together, more than one
+  // Less than the solves below take together, far more than one: a solve takes about 15 ms of
+  // CPU, but beside other tests on 2 cores one took 101 ms (0.1 s here made the test fail in 8
+  // of 30 such runs).
+  s.max_cpu_time = 0.3;
   const int N = 10;
   const HorizonData first = turningCase(N);
   HorizonData second = turningCase(N);
@@ -357,9 +361,11 @@ TEST(HorizonSolvers, IpoptReusedOnANewProgramSolvesItAsAFreshSolver) {
   const HorizonProblem p1(first), p2(second);
   auto reused = makeIpoptStepSolver(s);
   auto fresh = makeIpoptStepSolver(s);
-  for (int round = 0; round < 60; ++round) {  // more CPU time than one budget
+  const std::clock_t begin = std::clock();
+  for (int round = 0; std::clock() - begin < 2.0 * s.max_cpu_time * CLOCKS_PER_SEC; ++round) {
+    ASSERT_LT(round, 2000) << "the solves took no CPU time";
     std::vector<double> x = straightStart(first);
-    ASSERT_TRUE(reused->solve(p1, x.data()).converged) << round;
+    ASSERT_TRUE(reused->solve(p1, x.data()).converged) << round;  // more CPU time than one budget
   }
   reused->forgetWarmStart();  // both start cold from the same point
   std::vector<double> xr = straightStart(second), xf = xr;
