@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <iomanip>
 #include <sstream>
 #include <cmath>
 #include <limits>
@@ -34,8 +35,13 @@ void keepFasterHeadings(planning::PlanResult& plan, const tracking::TrackerConfi
       return std::numeric_limits<double>::infinity();
     }
   };
-  if (duration(plan.planner_path) < duration(plan.path)) {
+  const double chosen = duration(plan.path), planner = duration(plan.planner_path);
+  if (planner < chosen) {
     std::swap(plan.path, plan.planner_path);
+    std::ostringstream os;
+    os << std::fixed << std::setprecision(2) << "; kept the planner's headings (reference " << planner
+       << " s, with the " << plan.heading << " headings " << chosen << " s)";
+    plan.message += os.str();
     plan.heading = planning::toString(planning::HeadingMode::Free);
     plan.corners_smoothed = false;
     double length = 0.0;

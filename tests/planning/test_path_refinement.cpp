@@ -165,5 +165,39 @@ TEST(PathRefinement, PlanForRobotRefinesOnlyAuto) {
   EXPECT_THROW(planForRobot(planner, rq, cfg, {}, 1.5), std::invalid_argument);
 }
 
+// Of a plan's headings and the planner's own the faster reference is kept, and the message
+// says when that is the planner's (on the warehouse the search's profile was slower and
+// nothing showed it: the refinement then reported "auto").
+TEST(PathRefinement, KeepFasterHeadingsSaysWhenThePlannersWin) {
+  std::vector<Pose2> straight, wiggle;
+  for (int k = 0; k <= 100; ++k) {
+    straight.push_back({0.05 * k, 0.0, 0.0});
+    wiggle.push_back({0.05 * k, 0.0, 0.4 * std::sin(0.2 * k)});  // the body swings for nothing
+  }
+  const tracking::TrackerConfig cfg;
+  planning::PlanResult r;
+  r.status = planning::PlanStatus::Exact;
+  r.message = "path found";
+  r.heading = "auto";
+  r.path = wiggle;
+  r.planner_path = straight;
+  keepFasterHeadings(r, cfg);
+  EXPECT_EQ(r.heading, "free");
+  EXPECT_EQ(r.path.size(), straight.size());
+  EXPECT_EQ(r.path[50].yaw, 0.0);
+  EXPECT_EQ(r.message.rfind("path found; kept the planner's headings (reference ", 0), 0u) << r.message;
+  EXPECT_NE(r.message.find("with the auto headings"), std::string::npos) << r.message;
+  planning::PlanResult q;  // the plan's own headings faster: nothing changes
+  q.status = planning::PlanStatus::Exact;
+  q.message = "path found";
+  q.heading = "auto";
+  q.path = straight;
+  q.planner_path = wiggle;
+  keepFasterHeadings(q, cfg);
+  EXPECT_EQ(q.heading, "auto");
+  EXPECT_EQ(q.message, "path found");
+  EXPECT_EQ(q.path[50].yaw, 0.0);
+}
+
 }  // namespace
 }  // namespace fourws

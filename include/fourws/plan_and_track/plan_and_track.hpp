@@ -90,8 +90,9 @@ struct ReferenceResult {
 
 /// Of plan.path and plan.planner_path (the planner's own headings, when the plan chose new
 /// ones) the one whose timed reference for `config` arrives sooner becomes plan.path
-/// (plan.heading "free" when that is the planner's); the length follows, and the clearance
-/// when `body` (the body checker) is given. Unchanged without a planner_path.
+/// (plan.heading "free" when that is the planner's, and plan.message then ends with "; kept
+/// the planner's headings (reference A s, with the MODE headings B s)"); the length follows,
+/// and the clearance when `body` (the body checker) is given. Unchanged without a planner_path.
 void keepFasterHeadings(planning::PlanResult& plan, const tracking::TrackerConfig& config,
                         const maps::FootprintChecker* body = nullptr);
 
