@@ -175,25 +175,23 @@ TEST(PathRefinement, KeepFasterHeadingsSaysWhenThePlannersWin) {
     wiggle.push_back({0.05 * k, 0.0, 0.4 * std::sin(0.2 * k)});  // the body swings for nothing
   }
   const tracking::TrackerConfig cfg;
-  planning::PlanResult r;
-  r.status = planning::PlanStatus::Exact;
-  r.message = "path found";
-  r.heading = "auto";
-  r.path = wiggle;
-  r.planner_path = straight;
-  keepFasterHeadings(r, cfg);
+  const auto kept = [&](const std::vector<Pose2>& path, const std::vector<Pose2>& planner_path) {
+    planning::PlanResult p;
+    p.status = planning::PlanStatus::Exact;
+    p.message = "path found";
+    p.heading = "auto";
+    p.path = path;
+    p.planner_path = planner_path;
+    keepFasterHeadings(p, cfg);
+    return p;
+  };
+  const planning::PlanResult r = kept(wiggle, straight);
   EXPECT_EQ(r.heading, "free");
   EXPECT_EQ(r.path.size(), straight.size());
   EXPECT_EQ(r.path[50].yaw, 0.0);
   EXPECT_EQ(r.message.rfind("path found; kept the planner's headings (reference ", 0), 0u) << r.message;
   EXPECT_NE(r.message.find("with the auto headings"), std::string::npos) << r.message;
-  planning::PlanResult q;  // the plan's own headings faster: nothing changes
-  q.status = planning::PlanStatus::Exact;
-  q.message = "path found";
-  q.heading = "auto";
-  q.path = straight;
-  q.planner_path = wiggle;
-  keepFasterHeadings(q, cfg);
+  const planning::PlanResult q = kept(straight, wiggle);  // the plan's own faster: unchanged
   EXPECT_EQ(q.heading, "auto");
   EXPECT_EQ(q.message, "path found");
   EXPECT_EQ(q.path[50].yaw, 0.0);
