@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "fourws/angles.hpp"
 #include "fourws/io/path_csv.hpp"
 #include "fourws/io/recorded_path.hpp"
 
@@ -294,7 +295,7 @@ TEST(RecordedPathProperty, RandomFilesReadBackExactly) {
 // What writePathCsv writes reads back without a warning and to the same yaw, at the ends of
 // (-pi, pi] too (12 digits turned a yaw of pi into 3.14159265359, above pi: wrapped, warned).
 TEST(RecordedPathProperty, WrittenPathsReadBackWithoutWrapping) {
-  const double pi = 3.14159265358979323846;
+  const double pi = fourws::kPi;
   std::vector<Pose2> poses{{0.0, 0.0, pi}, {0.01, 0.0, std::nextafter(pi, 0.0)},
                            {0.02, 0.0, std::nextafter(-pi, 0.0)}, {0.03, 0.0, 0.0}};
   std::mt19937_64 rng(20261222);

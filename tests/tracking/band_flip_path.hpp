@@ -3,7 +3,6 @@
 // only within the flip hysteresis past the steering range's end (test_reference_trajectory,
 // test_trackers).
 
-#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -17,11 +16,7 @@ namespace fourws::test {
 // +90 deg: the rear one by 10 deg (it must flip), the front one by 1.5 deg (the default
 // hysteresis is 3 deg).
 inline std::vector<Pose2> bandFlipPath(const RobotGeometry& g) {
-  double a = 0.0, b = 0.0;  // half wheelbase and half track
-  for (int i = 0; i < kWheels; ++i) {
-    a = std::max(a, std::abs(g.wheel(i).x()));
-    b = std::max(b, std::abs(g.wheel(i).y()));
-  }
+  const double a = 0.5 * g.L(), b = 0.5 * g.W();  // half wheelbase and half track
   // Left wheels (y = b): w_x = vx - omega b = -dx, w_y = vy +- omega a.
   const double dx = 0.02, rear = dx / std::tan(degToRad(10.0)), front = dx / std::tan(degToRad(1.5));
   const double omega = (front - rear) / (2.0 * a), vy = 0.5 * (front + rear), vx = omega * b - dx;
@@ -29,12 +24,7 @@ inline std::vector<Pose2> bandFlipPath(const RobotGeometry& g) {
   for (int k = 1; k <= 100; ++k)
     p.push_back({0.01 * k * std::cos(degToRad(80.0)), 0.01 * k * std::sin(degToRad(80.0)), 0.0});
   const double h = 0.01 / std::hypot(vx, vy);
-  for (int k = 0; k < 100; ++k) {
-    const Pose2 q = p.back();
-    const double yaw = q.yaw + 0.5 * omega * h;
-    p.push_back({q.x + h * (std::cos(yaw) * vx - std::sin(yaw) * vy),
-                 q.y + h * (std::sin(yaw) * vx + std::cos(yaw) * vy), q.yaw + omega * h});
-  }
+  for (int k = 0; k < 100; ++k) p.push_back(integrate(p.back(), Twist{vx, vy, omega}, h));
   return p;
 }
 
