@@ -60,6 +60,12 @@ void validate(const HeadingProblem& p, double step) {
   if (!os.str().empty()) throw std::invalid_argument(os.str());
 }
 
+// The pieces emit() splits a rotation by `turn` into, so that no piece turns by more than
+// spacing / rc (0 for no rotation); the search checks the same poses (Search::motionFree).
+int rotationPieces(double rc, double turn, double spacing) {
+  return static_cast<int>(std::ceil(rc * std::abs(turn) / spacing - 1e-9));
+}
+
 // Poses from node positions and unwrapped node yaws (after turning in place by turns[k] at
 // node k), a step split where it would rotate the body by more than spacing / rc; at the end,
 // turning by end_turn onto goal_yaw.
@@ -68,7 +74,7 @@ std::vector<Pose2> emit(const std::vector<Vec>& pos, const std::vector<double>& 
   std::vector<Pose2> out{{pos[0].x(), pos[0].y(), wrapToPi(start_yaw)}};
   double y = start_yaw;
   const auto rotateTo = [&](const Vec& p, double target) {
-    const int n = static_cast<int>(std::ceil(rc * std::abs(target - y) / spacing - 1e-9));
+    const int n = rotationPieces(rc, target - y, spacing);
     for (int i = 1; i <= n; ++i) out.push_back({p.x(), p.y(), wrapToPi(y + (target - y) * i / n)});
     y = target;
   };
@@ -76,7 +82,7 @@ std::vector<Pose2> emit(const std::vector<Vec>& pos, const std::vector<double>& 
   for (std::size_t k = 1; k < pos.size(); ++k) {
     const double arrival = yaw[k] - turns[k];
     // Split a step that rotates by more than spacing / rc (the same linear motion).
-    const int n = std::max(1, static_cast<int>(std::ceil(rc * std::abs(arrival - y) / spacing - 1e-9)));
+    const int n = std::max(1, rotationPieces(rc, arrival - y, spacing));
     for (int i = 1; i <= n; ++i) {
       const double t = static_cast<double>(i) / n;
       const Vec q = pos[k - 1] + t * (pos[k] - pos[k - 1]);
@@ -478,7 +484,7 @@ class Search {
   bool motionFree(std::size_t k, double yaw, double dth) const {
     const std::size_t i0 = at_[k], i1 = at_[k + 1];
     const double span = static_cast<double>(i1 - i0), rot = dth / span;
-    const int m = std::max(1, static_cast<int>(std::ceil(rc_ * std::abs(rot) / (p_.spacing / stride_) - 1e-9)));
+    const int m = std::max(1, rotationPieces(rc_, rot, p_.spacing / stride_));
     Pose2 prev{full_[i0].x(), full_[i0].y(), yaw};
     for (std::size_t i = i0; i < i1; ++i) {
       const double ya = yaw + rot * static_cast<double>(i - i0);
