@@ -335,6 +335,12 @@ void OptimizingTracker::setUpProblem(const TrackerInput& in, detail::StepProblem
   d.chart_prev = prev_chart_;
   d.weights = config_.weights;
   d.speed_bound = 4.0 * lim.v_max;
+  // Soft drive rows: feasible from any measured state whose first arcs are (step_problem.hpp).
+  // With the hard rows random_1 (bench track, MuJoCo) fell back 16 times near v_max at the
+  // friction limit and did not finish. SLSQP can report convergence at a point that violates
+  // rows of the soft program (an extreme case in test_step_problem.cpp); solve() checks every
+  // solution's feasibility, so such a step falls back.
+  d.soft_drive = true;
   for (int k = 0; k < d.horizon; ++k) {
     const auto kk = static_cast<std::size_t>(k);
     d.step_dt[kk] = k == 0 ? config_.dt : config_.solver.horizon_step;
@@ -507,9 +513,11 @@ bool OptimizingTracker::solve(const detail::StepProblemData& d, double* x, Track
 
 TrackerStatus OptimizingTracker::fallBack(const detail::StepProblemData& d, const double* start,
                                           double* x) {
-  // Fallback 1: the previous plan's next step, if it still meets this step's constraints.
+  // Fallback 1: the previous plan's next step, if it still meets this step's constraints
+  // (the hard ones: no slacks).
   detail::StepProblemData one = d;
   one.horizon = 1;
+  one.soft_drive = false;
   if (plan_->valid && detail::StepProblem(one).maxViolation(start) <= kFeasible) {
     std::copy(start, start + kMaxVars, x);
     ++stats_.fallbacks_shifted;

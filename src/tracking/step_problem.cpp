@@ -145,6 +145,19 @@ bool linearRow(const StepProblemData& d, int c) {
 
 bool coupled(int c) { return c >= kConstraintsPerStep && c % kConstraintsPerStep >= 17; }
 
+// Step 0's drive rows, soft with soft_drive: wheel (c - 17)'s slacks follow the steps' variables.
+constexpr int kFirstDriveRow = 17;
+bool softRow(const StepProblemData& d, int c) {
+  return d.soft_drive && c >= kFirstDriveRow && c < kConstraintsPerStep;
+}
+int slackVar(const StepProblemData& d, int c, bool minus) {
+  return kVarsPerStep * d.horizon + 2 * (c - kFirstDriveRow) + (minus ? 1 : 0);
+}
+// A soft row's slack term dv_0 (sigma- - sigma+) / kStepSlackUnit: the coefficient of sigma+.
+double slackCoefficient(const StepProblemData& d) { return -d.dv_max[0] / kStepSlackUnit; }
+// The exact L1 penalty on the slacks (linear: no Hessian).
+double slackGradient(const StepProblemData& d) { return d.slack_weight / kStepSlackUnit; }
+
 // Constraint c as a jet of its local variables: prev step's 4 (coupled only) then its step's 4.
 template <int L, bool H>
 Jet<L, H> localJet(const StepProblemData& d, int c, const double* x) {
@@ -207,7 +220,17 @@ int StepProblem::dependencies(int c, int* vars) const {
     for (int j = 0; j < kVarsPerStep; ++j) vars[n++] = 4 * (k - 1) + j;
   const int count = (m >= 1 && m <= 8) || m == 0 ? 3 : 4;  // chart and cones: not s
   for (int j = 0; j < count; ++j) vars[n++] = 4 * k + j;
+  if (softRow(d_, c)) {
+    vars[n++] = slackVar(d_, c, false);
+    vars[n++] = slackVar(d_, c, true);
+  }
   return n;
+}
+
+double StepProblem::maxSlack(const double* x) const {
+  double v = 0.0;
+  for (int j = motionVariables(); j < variables(); ++j) v = std::max(v, x[j]);
+  return v;
 }
 
 void StepProblem::variableBounds(double* lower, double* upper) const {
@@ -229,6 +252,10 @@ void StepProblem::variableBounds(double* lower, double* upper) const {
     }
     lower[4 * k + 3] = -d_.speed_bound;
     upper[4 * k + 3] = d_.speed_bound;
+  }
+  for (int j = motionVariables(); j < variables(); ++j) {
+    lower[j] = 0.0;
+    upper[j] = kInfBound;
   }
 }
 
@@ -252,7 +279,11 @@ void StepProblem::constraintBounds(double* lower, double* upper) const {
   }
 }
 
-double StepProblem::objective(const double* x) const { return objectiveT(d_, x); }
+double StepProblem::objective(const double* x) const {
+  double J = objectiveT(d_, x);
+  for (int j = motionVariables(); j < variables(); ++j) J += slackGradient(d_) * x[j];
+  return J;
+}
 
 void StepProblem::gradient(const double* x, double* grad) const {
   switch (d_.horizon) {
@@ -263,25 +294,28 @@ void StepProblem::gradient(const double* x, double* grad) const {
     case 5: objectiveGradientN<20>(d_, x, grad); break;
     default: objectiveGradientN<24>(d_, x, grad); break;
   }
+  for (int j = motionVariables(); j < variables(); ++j) grad[j] = slackGradient(d_);
 }
 
 void StepProblem::constraintValues(const double* x, double* g) const {
   for (int c = 0; c < constraints(); ++c) {
     const int k = c / kConstraintsPerStep;
     g[c] = constraintT(d_, c, x + 4 * k, k > 0 ? x + 4 * (k - 1) : nullptr);
+    if (softRow(d_, c))
+      g[c] += slackCoefficient(d_) * (x[slackVar(d_, c, false)] - x[slackVar(d_, c, true)]);
   }
 }
 
 int StepProblem::jacobianNonzeros() const {
   int n = 0;
-  int deps[8];
+  int deps[10];
   for (int c = 0; c < constraints(); ++c) n += dependencies(c, deps);
   return n;
 }
 
 void StepProblem::jacobianStructure(int* rows, int* cols) const {
   int n = 0;
-  int deps[8];
+  int deps[10];
   for (int c = 0; c < constraints(); ++c) {
     const int nd = dependencies(c, deps);
     for (int a = 0; a < nd; ++a) {
@@ -293,7 +327,7 @@ void StepProblem::jacobianStructure(int* rows, int* cols) const {
 }
 
 void StepProblem::jacobianValues(const double* x, double* values) const {
-  int deps[8];
+  int deps[10];
   int n = 0;
   for (int c = 0; c < constraints(); ++c) {
     const int nd = dependencies(c, deps);
@@ -321,19 +355,25 @@ void StepProblem::jacobianValues(const double* x, double* values) const {
       }
       continue;
     }
+    const bool soft = softRow(d_, c);
+    const int nm = soft ? nd - 2 : nd;  // the steps' variables among the dependencies
     if (coupled(c)) {
       const Jet<8, false> g = localJet<8, false>(d_, c, x);
-      for (int a = 0; a < nd; ++a) values[n++] = g.g[static_cast<std::size_t>(a)];
+      for (int a = 0; a < nm; ++a) values[n++] = g.g[static_cast<std::size_t>(a)];
     } else {
       const Jet<4, false> g = localJet<4, false>(d_, c, x);
-      for (int a = 0; a < nd; ++a) values[n++] = g.g[static_cast<std::size_t>(a)];
+      for (int a = 0; a < nm; ++a) values[n++] = g.g[static_cast<std::size_t>(a)];
+    }
+    if (soft) {
+      values[n++] = slackCoefficient(d_);
+      values[n++] = -slackCoefficient(d_);
     }
   }
 }
 
 void StepProblem::hessianStructure(int* rows, int* cols) const {
   int n = 0;
-  for (int i = 0; i < variables(); ++i)
+  for (int i = 0; i < motionVariables(); ++i)
     for (int j = 0; j <= i; ++j) {
       rows[n] = i;
       cols[n] = j;
@@ -343,8 +383,8 @@ void StepProblem::hessianStructure(int* rows, int* cols) const {
 
 void StepProblem::hessianValues(const double* x, double obj_factor, const double* lambda,
                                 double* values) const {
-  const int N = variables();
-  std::array<double, kMaxVars * (kMaxVars + 1) / 2> lower{};
+  const int N = motionVariables();
+  std::array<double, kMaxMotionVars * (kMaxMotionVars + 1) / 2> lower{};
   if (obj_factor != 0.0) {
     switch (d_.horizon) {
       case 1: objectiveHessianN<4>(d_, x, obj_factor, lower.data()); break;
@@ -355,10 +395,11 @@ void StepProblem::hessianValues(const double* x, double obj_factor, const double
       default: objectiveHessianN<24>(d_, x, obj_factor, lower.data()); break;
     }
   }
-  int deps[8];
+  int deps[10];
   for (int c = 0; c < constraints(); ++c) {
     if (linearRow(d_, c) || lambda[c] == 0.0) continue;
-    const int nd = dependencies(c, deps);
+    // The slacks (last among the dependencies) enter linearly.
+    const int nd = dependencies(c, deps) - (softRow(d_, c) ? 2 : 0);
     auto add = [&](const auto& g) {
       for (int a = 0; a < nd; ++a)
         for (int b = 0; b <= a; ++b)  // deps ascend: (deps[a], deps[b]) is in the lower triangle

@@ -18,6 +18,16 @@
 //                    i.e. |V_i| <= sqrt(mu g r_i) with r_i = |V_i| / |omega|, eq. 44/56)
 //   |s_k b_i n_i(c_k) - V_i,k-1| <= a_max dt_k     (4, drive acceleration; n_i = sqrt(|w_i|^2 +
 //                    eps^2), V_i,-1 the previous command)
+// Soft drive rows (soft_drive): step 0's four drive-acceleration rows each get two slacks
+// sigma+, sigma- >= 0 (after all steps' variables: 4 H + 2 i + j, j = 0 for sigma+), the row
+// reading r + dv_0 (sigma- - sigma+) / kSlackUnit, and the objective adds
+// slack_weight / kSlackUnit * sum sigma (an exact L1 penalty, as horizon_problem.hpp's). The
+// program then equals the hard one wherever that is feasible (slack_weight above the rows'
+// multipliers), and is feasible whenever step 0's steering arcs are: s_0 = 0 meets the speed
+// and friction rows, and every later step repeating step 0 meets its arcs (they contain step
+// 0's) and its drive rows. From a measured state near v_max at the friction limit, the hard
+// program can have no point (the arcs force a direction whose speed limit lies more than one
+// step's speed change below the previous command).
 // Objective: predicted pose error against the timed reference after each step (midpoint rule
 // of the SE(2) motion), cross-track and along-track in the reference's travel direction plus
 // p * heading; twist error (speed tracking); distance of c_k to the reference direction;
@@ -44,7 +54,11 @@ namespace fourws::tracking::detail {
 inline constexpr int kMaxHorizon = 6;
 inline constexpr int kVarsPerStep = 4;
 inline constexpr int kConstraintsPerStep = 21;
-inline constexpr int kMaxVars = kMaxHorizon * kVarsPerStep;
+inline constexpr int kDriveSlacks = 8;  ///< soft_drive: two per wheel, after the steps' variables
+inline constexpr int kMaxMotionVars = kMaxHorizon * kVarsPerStep;
+inline constexpr int kMaxVars = kMaxMotionVars + kDriveSlacks;
+/// A slack of 1 is an excess of 1 / kStepSlackUnit of its row's bound.
+inline constexpr double kStepSlackUnit = 100.0;
 inline constexpr int kMaxConstraints = kMaxHorizon * kConstraintsPerStep;
 
 struct StepTarget {
@@ -82,6 +96,8 @@ struct StepProblemData {
   IcrChart chart = IcrChart::Direction;
   std::array<double, kMaxHorizon> sigma{};  ///< RadiusAzimuth: (-1)^d of each step
   double radius_min = 1e-3, radius_max = 1e3;  ///< RadiusAzimuth: bounds on R
+  bool soft_drive = false;  ///< step 0's drive rows soft (header comment)
+  double slack_weight = 1e4;  ///< objective per unit of a soft row's excess over its bound
 };
 
 /// RadiusAzimuth: step variables (R, beta, 0, V) of a Direction-chart step (c, s), for the
@@ -97,7 +113,9 @@ class StepProblem final : public Program {
  public:
   explicit StepProblem(const StepProblemData& data) : d_(data) {}
   const StepProblemData& data() const { return d_; }
-  int variables() const override { return kVarsPerStep * d_.horizon; }
+  int variables() const override { return motionVariables() + (d_.soft_drive ? kDriveSlacks : 0); }
+  /// The steps' variables (the slacks follow them).
+  int motionVariables() const { return kVarsPerStep * d_.horizon; }
   int constraints() const override { return kConstraintsPerStep * d_.horizon; }
 
   void variableBounds(double* lower, double* upper) const override;
@@ -112,8 +130,9 @@ class StepProblem final : public Program {
   void jacobianStructure(int* rows, int* cols) const override;
   void jacobianValues(const double* x, double* values) const override;
 
-  /// Lower triangle (row >= col) of the Lagrangian's Hessian, dense.
-  int hessianNonzeros() const override { return variables() * (variables() + 1) / 2; }
+  /// Lower triangle (row >= col) of the Lagrangian's Hessian, dense in the steps' variables
+  /// (the slacks enter linearly).
+  int hessianNonzeros() const override { return motionVariables() * (motionVariables() + 1) / 2; }
   void hessianStructure(int* rows, int* cols) const override;
   void hessianValues(const double* x, double obj_factor, const double* lambda,
                      double* values) const override;
@@ -121,8 +140,11 @@ class StepProblem final : public Program {
   /// Largest violation of the constraints (and bounds) at x.
   double maxViolation(const double* x) const override;
 
-  /// Variables a constraint depends on (global indices).
+  /// Variables a constraint depends on (global indices): its steps' variables, then its
+  /// slacks (sigma+, sigma-) if it has any.
   int dependencies(int constraint, int* vars) const;
+  /// The largest slack of x (0: x meets the hard program's rows).
+  double maxSlack(const double* x) const;
 
  private:
   StepProblemData d_;

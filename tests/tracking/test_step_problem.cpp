@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "fourws/angles.hpp"
+#include "chart.hpp"
 #include "fourws/sim/random.hpp"
 #include "random_program.hpp"
 #include "step_problem.hpp"
@@ -61,6 +62,7 @@ TEST(StepProblem, DerivativesMatchFiniteDifferences) {
     // Every third trial in the (R, beta_R) chart, R away from its singularity at 0.
     const bool rbeta = trial % 3 == 2;
     StepProblemData d = randomData(rng, H);
+    d.soft_drive = trial % 2 == 1;  // step 0's drive rows with their slacks
     if (rbeta) {
       d.chart = IcrChart::RadiusAzimuth;
       // Four draws (the cases as they were before kMaxHorizon grew to 6).
@@ -134,6 +136,16 @@ TEST(StepProblem, DerivativesMatchFiniteDifferences) {
       EXPECT_NEAR(hv[static_cast<std::size_t>(k)], fd, 2e-4 * (1 + std::abs(fd)))
           << "trial " << trial << " H(" << r << "," << cc << ")";
     }
+    // The slacks enter linearly: the structure leaves them out, and so may it.
+    for (int j = p.motionVariables(); j < n; ++j) {
+      auto xp = x, xm = x;
+      xp[static_cast<std::size_t>(j)] += h;
+      xm[static_cast<std::size_t>(j)] -= h;
+      const std::vector<double> gp2 = lagGrad(xp), gm2 = lagGrad(xm);
+      for (int r = 0; r < n; ++r)
+        EXPECT_NEAR((gp2[static_cast<std::size_t>(r)] - gm2[static_cast<std::size_t>(r)]) / (2 * h), 0.0, 1e-6)
+            << "trial " << trial << " H(" << r << "," << j << ")";
+    }
   }
 }
 
@@ -151,6 +163,48 @@ TEST(StepProblem, ConstraintCountsAndBounds) {
   EXPECT_EQ(hi[13], 1.0);  // friction
   EXPECT_NEAR(hi[17], 1.5 * 0.02, 1e-15);  // acceleration, first step
   EXPECT_NEAR(lo[21 + 17], -1.5 * 0.1, 1e-15);
+}
+
+TEST(StepProblem, SoftDriveRowsAddEightSlacksOnTheFirstStepOnly) {
+  sim::Random rng(3);
+  StepProblemData d = randomData(rng, 3);
+  d.soft_drive = true;
+  const StepProblem p(d);
+  EXPECT_EQ(p.motionVariables(), 12);
+  EXPECT_EQ(p.variables(), 20);
+  EXPECT_EQ(p.constraints(), 63);
+  EXPECT_EQ(p.hessianNonzeros(), 12 * 13 / 2);
+  std::vector<double> xl(20), xu(20);
+  p.variableBounds(xl.data(), xu.data());
+  for (int j = 12; j < 20; ++j) EXPECT_EQ(xl[static_cast<std::size_t>(j)], 0.0);
+  std::array<int, 10> deps{};
+  for (int c = 0; c < p.constraints(); ++c) {
+    const int nd = p.dependencies(c, deps.data());
+    const bool soft = c >= 17 && c <= 20;
+    if (soft) {  // wheel c - 17: its sigma+ and sigma-, last
+      EXPECT_EQ(deps[static_cast<std::size_t>(nd - 2)], 12 + 2 * (c - 17)) << c;
+      EXPECT_EQ(deps[static_cast<std::size_t>(nd - 1)], 13 + 2 * (c - 17)) << c;
+    }
+    for (int a = 0; a < nd; ++a)
+      if (!soft) {
+        EXPECT_LT(deps[static_cast<std::size_t>(a)], 12) << c;
+      }
+  }
+  // A slack moves its row by its bound / kStepSlackUnit per unit, and costs slack_weight / unit.
+  std::vector<double> x = test::randomPoint(rng, 20), g0(63), g1(63);
+  for (int j = 12; j < 20; ++j) x[static_cast<std::size_t>(j)] = 0.0;
+  p.constraintValues(x.data(), g0.data());
+  const double J0 = p.objective(x.data());
+  EXPECT_EQ(p.maxSlack(x.data()), 0.0);
+  x[14] = 2.0;  // wheel 1's sigma+
+  p.constraintValues(x.data(), g1.data());
+  EXPECT_NEAR(g1[18] - g0[18], -2.0 * d.dv_max[0] / kStepSlackUnit, 1e-15);
+  for (int c = 0; c < 63; ++c)
+    if (c != 18) {
+      EXPECT_EQ(g1[static_cast<std::size_t>(c)], g0[static_cast<std::size_t>(c)]) << c;
+    }
+  EXPECT_NEAR(p.objective(x.data()) - J0, 2.0 * d.slack_weight / kStepSlackUnit, 1e-9);
+  EXPECT_EQ(p.maxSlack(x.data()), 2.0);
 }
 
 // A feasible tracking problem: the robot driving straight at 0.5 m/s, reference a little ahead
@@ -307,5 +361,97 @@ TEST(StepSolvers, RadiusAzimuthChartSolvesASimpleCase) {
       EXPECT_NEAR(cs[static_cast<std::size_t>(j)] * cs[3],
                   xd[static_cast<std::size_t>(j)] * xd[3], 2e-3)
           << "H " << H << " component " << j;
+  }
+}
+
+// Solver limits no test case here reaches.
+SolverSettings unhurried() {
+  SolverSettings s;
+  s.max_iterations = 200;
+  s.max_cpu_time = 10.0;
+  return s;
+}
+
+// Where the hard program is feasible the soft one has the same optimum, with no slack.
+TEST(StepSolvers, SoftDriveRowsKeepTheHardOptimumWhereItIsFeasible) {
+  for (int H = 1; H <= 4; ++H) {
+    const StepProblemData hard = trackingData(H);
+    StepProblemData soft = hard;
+    soft.soft_drive = true;
+    const StepProblem ph(hard), ps(soft);
+    const SolverSettings s = unhurried();
+    for (auto make : {makeIpoptStepSolver, makeNloptStepSolver}) {
+      auto solver = make(s);
+      std::array<double, kMaxVars> xh{}, xs{};
+      for (int k = 0; k < H; ++k) {
+        xh[static_cast<std::size_t>(4 * k)] = xs[static_cast<std::size_t>(4 * k)] = 1.0;
+        xh[static_cast<std::size_t>(4 * k + 3)] = xs[static_cast<std::size_t>(4 * k + 3)] = 0.5;
+      }
+      ASSERT_TRUE(solver->solve(ph, xh.data()).converged) << H;
+      solver->forgetWarmStart();
+      ASSERT_TRUE(solver->solve(ps, xs.data()).converged) << H;
+      EXPECT_LE(ps.maxViolation(xs.data()), 1e-7);
+      EXPECT_LE(ps.maxSlack(xs.data()), 1e-6) << H;
+      EXPECT_NEAR(ps.objective(xs.data()), ph.objective(xh.data()),
+                  1e-6 * (1 + std::abs(ph.objective(xh.data()))));
+      for (int j = 0; j < 4 * H; ++j)
+        EXPECT_NEAR(xs[static_cast<std::size_t>(j)], xh[static_cast<std::size_t>(j)], 1e-3)
+            << "H " << H << " var " << j;
+    }
+  }
+}
+
+// Driving at 0.9 m/s while the steering arcs force a 1 m turn whose friction limit is about
+// 0.3 m/s (mu g = 0.1): no command within one step's speed change meets it, so the hard
+// program has no point; the soft one brakes beyond the drive rows' bound and meets every
+// other row.
+TEST(StepSolvers, SoftDriveRowsAreFeasibleWhereTheHardProgramIsNot) {
+  const RobotGeometry g = RobotGeometry::paper();
+  for (int H = 1; H <= 3; ++H) {
+    StepProblemData hard = trackingData(H);
+    hard.mu_g = 0.1;
+    hard.V_prev = {0.9, 0.9, 0.9, 0.9};
+    const Eigen::Vector3d turn(1.0, 0.0, g.p() / 1.0);  // R = 1 m to the left
+    for (int k = 0; k < H; ++k)
+      for (std::size_t i = 0; i < kWheels; ++i) {
+        const Eigen::Vector2d w = chartWheelVelocity(g, static_cast<int>(i), turn);
+        const double a = std::atan2(w.y(), w.x());
+        hard.cone_lo[static_cast<std::size_t>(k)][i] = unit(a - 0.01);
+        hard.cone_hi[static_cast<std::size_t>(k)][i] = unit(a + 0.01);
+      }
+    StepProblemData soft = hard;
+    soft.soft_drive = true;
+    const StepProblem ph(hard), ps(soft);
+    const SolverSettings s = unhurried();
+    // Ipopt only: SLSQP (NLopt) reports convergence at points that violate rows by 1e-3 to 8
+    // in this extreme case (from 0.9 m/s to under 0.3 in one step); the tracker checks every
+    // solution's feasibility, so there it would fall back.
+    {
+      auto solver = makeIpoptStepSolver(s);
+      const char* name = "ipopt";
+      // Started from the turn at the previous speed (a warm start in the arcs, as the tracker's).
+      std::array<double, kMaxVars> xh{}, xs{};
+      for (int k = 0; k < H; ++k)
+        for (int j = 0; j < 3; ++j)
+          xh[static_cast<std::size_t>(4 * k + j)] = xs[static_cast<std::size_t>(4 * k + j)] = turn[j];
+      for (int k = 0; k < H; ++k)
+        xh[static_cast<std::size_t>(4 * k + 3)] = xs[static_cast<std::size_t>(4 * k + 3)] = 0.9;
+      const StepSolveOutcome oh = solver->solve(ph, xh.data());
+      EXPECT_FALSE(oh.converged && ph.maxViolation(xh.data()) <= 1e-7) << name << " H " << H;
+      solver->forgetWarmStart();
+      const StepSolveOutcome os = solver->solve(ps, xs.data());
+      ASSERT_TRUE(os.converged) << name << " H " << H << " status " << os.status;
+      EXPECT_LE(ps.maxViolation(xs.data()), 1e-7) << name << " H " << H;
+      EXPECT_GT(ps.maxSlack(xs.data()), 1.0) << name << " H " << H;
+      // Step 0's wheels within the friction limit, V_i |omega| <= mu g (computed here, not by
+      // the program's rows), so below 0.9 m/s by more than a step's speed change.
+      const Eigen::Vector3d c(xs[0], xs[1], xs[2]);
+      const double omega = std::abs(xs[3] * c.z() / g.p());
+      for (int i = 0; i < kWheels; ++i) {
+        const double V = std::abs(xs[3]) * chartWheelVelocity(g, i, c).norm();
+        EXPECT_LE(V * omega, soft.mu_g * (1 + 1e-6)) << name << " H " << H << " wheel " << i;
+        EXPECT_LT(V, 0.9 - soft.dv_max[0]) << name << " H " << H << " wheel " << i;
+      }
+    }
   }
 }
