@@ -12,6 +12,13 @@ namespace {
 constexpr double kRel = 1e-9;
 constexpr double kRange = 0.5 * kPi * kRel;  // the range check's tolerance, rad
 
+// The largest step u towards a point D away from which the steering can still stop before
+// it, braking by b a step: u + u^2 / (2 b) <= D (the steps u - b, u - 2b, ... sum to less than
+// u^2 / (2 b)). A stream that kept to it can always keep to it (u - b meets it next).
+double brakingStep(double D, double b) {
+  return b * (std::sqrt(1.0 + 2.0 * std::max(0.0, D) / b) - 1.0);
+}
+
 }  // namespace
 
 SteeringArc reachableArc(const RobotLimits& lim, double prev, double actual, double elapsed) {
@@ -29,16 +36,23 @@ SteeringArc reachableArc(const RobotLimits& lim, double prev, double actual, dou
 
 SteeringArc accelArc(const RobotLimits& lim, double prev, double prev_rate, double dt) {
   const double b = lim.steer_accel_max * dt * dt;  // the largest change of a step's increment
-  // The largest step u towards a range end D away from which the wheel can still stop before
-  // it, braking by b a step: u + u^2 / (2 b) <= D (the steps u - b, u - 2b, ... sum to less
-  // than u^2 / (2 b)). A stream that kept to it can always keep to it (u - b meets it next).
-  auto brake = [b](double D) { return b * (std::sqrt(1.0 + 2.0 * std::max(0.0, D) / b) - 1.0); };
-  const double up = brake(lim.commandMax() - prev), down = brake(prev - lim.commandMin());
+  // Steps from which the wheel can still stop before a range end.
+  const double up = brakingStep(lim.commandMax() - prev, b);
+  const double down = brakingStep(prev - lim.commandMin(), b);
   const double lo = std::max(prev_rate * dt - b, -down), hi = std::min(prev_rate * dt + b, up);
   if (lo <= hi) return {prev + lo, prev + hi};
   // Braking cannot keep it off the range end any more: brake as hard as allowed.
   const double u = std::clamp(0.0, prev_rate * dt - b, prev_rate * dt + b);
   return {prev + u, prev + u};
+}
+
+double brakedSteerTowards(const RobotLimits& lim, double prev, double target, double dt) {
+  const double b = lim.steer_accel_max * dt * dt;
+  const double D = std::abs(target - prev);
+  // Under b the whole distance: the previous step met the braking bound, so it differs from
+  // this one by at most b (its largest value minus D peaks at b / 2).
+  const double u = D <= b ? D : std::min(D, brakingStep(D, b));
+  return target >= prev ? prev + u : prev - u;
 }
 
 LimitCheck checkLimits(const TrackerConfig& c, const WheelCommands& cmd,

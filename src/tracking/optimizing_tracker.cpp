@@ -269,7 +269,12 @@ TrackerStatus OptimizingTracker::resteer(const TrackerInput& in, double tau, Tra
     tau = held;
   }
   WheelCommands cmd = stopCommand(config_, prev_.delta, prev_.V);
-  if (!moving) cmd.delta = target;  // enforceLimits turns them at the rate limit
+  // At rest the wheels turn to their targets (enforceLimits: at most at the rate limit) and
+  // arrive there at rest, so the handover never meets a wheel still turning, which the next
+  // commands could not stop before it passed its target (the steering acceleration limit).
+  if (!moving)
+    for (std::size_t k = 0; k < kWheels; ++k)
+      cmd.delta[k] = brakedSteerTowards(lim, prev_.delta[k], target[k], config_.dt);
   out.mode = TrackerMode::Resteering;
   out.icr = Icr();
   out.twist = Twist{};

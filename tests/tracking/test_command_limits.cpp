@@ -149,3 +149,52 @@ TEST(CommandLimits, InvalidInputHoldsWithinTheLeadOfFiniteMeasurements) {
     EXPECT_EQ(z.V[i], 0.0);
   }
 }
+
+// Property: a wheel at rest steered to a random target by brakedSteerTowards, each command then
+// through enforceLimits (the actual angle following the command exactly), arrives at the target
+// exactly, never passes it, keeps the steering acceleration limit (checked here from the
+// commands, not by the clamp) and arrives turning at most steer_accel_max dt, so one more step
+// at the acceleration limit stops it there.
+TEST(CommandLimits, BrakedSteeringArrivesAtTheTargetAtRest) {
+  const TrackerConfig c;
+  const double b = c.limits.steer_accel_max * c.dt * c.dt;
+  sim::Random rng(17);
+  auto u = [&](double lo, double hi) { return lo + (hi - lo) * rng.uniform(); };
+  for (int trial = 0; trial < 500; ++trial) {
+    const double lo = c.limits.commandMin(), hi = c.limits.commandMax();
+    // Every fifth trial a short move (under a few b), every seventh a range end as the target.
+    const double start = u(lo, hi);
+    double target = trial % 5 == 0 ? std::clamp(start + u(-4 * b, 4 * b), lo, hi) : u(lo, hi);
+    if (trial % 7 == 0) target = trial % 2 == 0 ? lo : hi;
+    WheelCommands prev;
+    prev.delta.fill(start);
+    prev.V.fill(0.0);
+    PerWheel<double> rate{};
+    int steps = 0;
+    while (std::abs(prev.delta[0] - target) > 1e-12 && steps < 2000) {
+      WheelCommands cmd = stopCommand(c, prev.delta, prev.V);
+      for (std::size_t i = 0; i < kWheels; ++i)
+        cmd.delta[i] = brakedSteerTowards(c.limits, prev.delta[i], target, c.dt);
+      enforceLimits(c, cmd, prev.delta, prev.V, prev.delta, rate);  // the rate and acceleration
+      for (std::size_t i = 0; i < kWheels; ++i) {
+        const double step = cmd.delta[i] - prev.delta[i];
+        ASSERT_LE(std::abs(step - rate[i] * c.dt), b * (1 + 1e-9)) << "trial " << trial;
+        ASSERT_LE(std::abs(step), c.limits.steer_rate_max * c.dt * (1 + 1e-9)) << trial;
+        rate[i] = step / c.dt;
+      }
+      // Never past the target: still on the start's side of it (or at it).
+      ASSERT_GE((cmd.delta[0] - target) * (start - target), -1e-15) << "trial " << trial;
+      prev = cmd;
+      ++steps;
+    }
+    ASSERT_LT(steps, 2000) << "trial " << trial << ": did not arrive";
+    EXPECT_LE(std::abs(rate[0]) * c.dt, b * (1 + 1e-9)) << "trial " << trial;
+    // No slower than needed: within two steps of the time a bang-bang profile at the rate and
+    // acceleration limits takes, t = D / r + r / a (or 2 sqrt(D / a) when the rate is not
+    // reached), plus the final approach's steps.
+    const double D = std::abs(target - start), r = c.limits.steer_rate_max;
+    const double a = c.limits.steer_accel_max;
+    const double t = D >= r * r / a ? D / r + r / a : 2.0 * std::sqrt(D / a);
+    EXPECT_LE(steps * c.dt, t + 8 * c.dt) << "trial " << trial << " D " << D;
+  }
+}

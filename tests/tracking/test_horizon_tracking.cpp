@@ -1,7 +1,8 @@
 // Closed loop of the receding-horizon trackers (solver.horizon_steps > 0) on the analytic suite
 // with the default (noisy, lagging) actuators, as `fourws bench track` runs it: no fallback,
 // no command breaking a limit by the independent audit (steering acceleration included), every
-// path finished, and the short program still reachable by configuration.
+// path finished, and the short program still reachable by configuration; the short program
+// on the same suite without fallbacks either.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -40,19 +41,33 @@ TrackingRun runSuitePath(TrackerKind kind, const std::string& name, const Tracke
 
 }  // namespace
 
-class HorizonSuite : public ::testing::TestWithParam<std::string> {};
-
-TEST_P(HorizonSuite, IpoptTracksWithoutFallbacksOrViolations) {
-  const TrackingRun r = runSuitePath(TrackerKind::Ipopt, GetParam(), horizonConfig(11));
+// Finished, no fallback, no command breaking a limit by the audit, steering acceleration
+// included.
+void expectCleanRun(TrackerKind kind, const std::string& path, int horizon_steps) {
+  const TrackingRun r = runSuitePath(kind, path, horizonConfig(horizon_steps));
   const RunMetrics& m = r.metrics;
-  EXPECT_TRUE(m.finished);
-  EXPECT_EQ(m.fallbacks, 0);
-  EXPECT_EQ(m.limit_violations, 0);
-  EXPECT_EQ(m.audit.violations(LimitKind::SteerAccel), 0);
-  EXPECT_LT(m.max_cross_track, 0.02);
+  const std::string what = std::string(toString(kind)) + " h" + std::to_string(horizon_steps);
+  EXPECT_TRUE(m.finished) << what;
+  EXPECT_EQ(m.fallbacks, 0) << what;
+  EXPECT_EQ(m.limit_violations, 0) << what;
+  EXPECT_EQ(m.audit.violations(LimitKind::SteerAccel), 0) << what;
+  EXPECT_LT(m.max_cross_track, 0.02) << what;
 }
 
-INSTANTIATE_TEST_SUITE_P(Tracking, HorizonSuite,
+class SuitePaths : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SuitePaths, HorizonTracksWithoutFallbacksOrViolations) {
+  expectCleanRun(TrackerKind::Ipopt, GetParam(), 11);
+}
+
+// The short program too: since the re-steer brings the wheels to their targets at rest, no
+// handover meets a wheel still turning (point_turn_go fell back twice there), and the soft
+// drive rows keep it feasible at the friction limit.
+TEST_P(SuitePaths, ShortProgramTracksWithoutFallbacksOrViolations) {
+  for (TrackerKind kind : {TrackerKind::Ipopt, TrackerKind::Nlopt}) expectCleanRun(kind, GetParam(), 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Tracking, SuitePaths,
                          ::testing::Values("straight", "circle_1m", "figure_eight",
                                            "crab_lane_change", "corner_90", "u_turn",
                                            "point_turn_go", "spiral", "s_curve_heading",

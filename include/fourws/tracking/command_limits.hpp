@@ -48,6 +48,14 @@ SteeringArc reachableArc(const RobotLimits& limits, double prev, double actual, 
 /// brake in time), the single angle of the hardest braking allowed.
 SteeringArc accelArc(const RobotLimits& limits, double prev, double prev_rate, double dt);
 
+/// The next angle to command when steering a wheel from `prev` (the previous command) to
+/// `target` so that it arrives there at rest: the step towards target is at most the one from
+/// which braking at steer_accel_max still stops it at target (u + u^2 / (2 b) <= D, b =
+/// steer_accel_max dt^2, D the distance left), or the whole distance once it is under b (the
+/// next step's stop then changes the rate by at most b). The rate, lead and acceleration limits
+/// stay enforceLimits' business.
+double brakedSteerTowards(const RobotLimits& limits, double prev, double target, double dt);
+
 /// Checks `cmd` (relative tolerance 1e-9). prev_rate: the previous command's steering rates.
 LimitCheck checkLimits(const TrackerConfig& config, const WheelCommands& cmd,
                        const PerWheel<double>& prev_delta, const PerWheel<double>& prev_V,
