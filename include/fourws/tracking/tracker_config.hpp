@@ -54,7 +54,11 @@ struct SolverSettings {
   /// The same for the NLopt tracker (0: its short program). SLSQP works on dense matrices, so
   /// its step time grows steeply with the steps (docs/metrics.md has the measurements).
   int nlopt_horizon_steps = 0;
-  int max_iterations = 25;  ///< >= 1 (Ipopt iterations / NLopt evaluations / 4)
+  /// >= 1 (Ipopt iterations / NLopt evaluations / 4). 40: with 25 the receding horizon's
+  /// one step left that did not converge (bench track, MuJoCo plan_maze_corners, two wheels of
+  /// one side at the range's end, 46 ms) fell back; with 40 it converges (49 ms, within
+  /// max_cpu_time on a quiet machine). The short program needs at most 25 on the suite.
+  int max_iterations = 40;
   /// s, > 0, per step. A step that hits it falls back; since CPU time depends on the machine,
   /// a run is deterministic per seed only when no step hits this limit.
   double max_cpu_time = 0.05;
