@@ -247,11 +247,12 @@ TrackerStatus OptimizingTracker::resteer(const TrackerInput& in, double tau, Tra
   for (double v : prev_.V) moving = moving || v != 0.0;
   bool aligned = !moving;
   const double tol = config_.align_tolerance;
-  // For the receding horizon the commands must have stopped turning too: a wheel still turning
-  // at the handover must go on turning (the steering acceleration limit), past angles no ICR
-  // gives all four wheels (measured on point_turn_go: its first program was infeasible). The
-  // short program keeps its handover (waiting costs it 1 % of point_turn_go's time).
-  const double still = config_.solver.horizon_steps > 0 ? lim.steer_accel_max * config_.dt : kInf;
+  // The commands must have stopped turning too: a wheel still turning at the handover must go
+  // on turning (the steering acceleration limit), past angles no ICR gives all four wheels
+  // (measured on point_turn_go: the first programs were infeasible). The braked re-steer below
+  // arrives turning at most steer_accel_max dt, so this only holds back a handover whose
+  // wheels were already at their targets, still turning from the leg before.
+  const double still = lim.steer_accel_max * config_.dt;
   for (std::size_t k = 0; k < kWheels; ++k)
     aligned = aligned && std::abs(prev_.delta[k] - target[k]) <= 1e-9 &&
               std::abs(in.delta[k] - target[k]) <= tol && std::abs(prev_rate_[k]) <= still;
