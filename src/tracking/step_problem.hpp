@@ -23,9 +23,9 @@
 // reading r + dv_0 (sigma- - sigma+) / kSlackUnit, and the objective adds
 // slack_weight / kSlackUnit * sum sigma (an exact L1 penalty, as horizon_problem.hpp's). The
 // program then equals the hard one wherever that is feasible (slack_weight above the rows'
-// multipliers), and is feasible whenever step 0's steering arcs are: s_0 = 0 meets the speed
-// and friction rows, and every later step repeating step 0 meets its arcs (they contain step
-// 0's) and its drive rows. From a measured state near v_max at the friction limit, the hard
+// multipliers), and is feasible whenever step 0's steering arcs are and the later steps' arcs
+// contain them (they grow with the elapsed time): s_0 = 0 meets the speed and friction rows,
+// and every later step repeating step 0 meets its arcs and its drive rows. From a measured state near v_max at the friction limit, the hard
 // program can have no point (the arcs force a direction whose speed limit lies more than one
 // step's speed change below the previous command).
 // Objective: predicted pose error against the timed reference after each step (midpoint rule
