@@ -15,6 +15,7 @@
 #include "actuator_preset.hpp"
 #include "cli_parse.hpp"
 #include "commands.hpp"
+#include "fourws/io/path_csv.hpp"
 #include "fourws/maps/map_loader.hpp"
 #include "fourws/plan_and_track/plan_and_track.hpp"
 #include "fourws/planning/path_planner.hpp"
@@ -110,8 +111,8 @@ int runPlan(const PlanArgs& a) {
   if (have_path) {
     std::ofstream csv(a.out);
     if (!csv) throw std::invalid_argument("--out: cannot write '" + a.out + "'");
-    csv << "x,y,yaw\n" << std::setprecision(10);
-    for (const Pose2& p : r.path) csv << p.x << "," << p.y << "," << p.yaw << "\n";
+    io::writePathCsv(csv, r.path);  // yaw round-trips (a yaw of pi stays in (-pi, pi])
+    if (!csv) throw std::invalid_argument("--out: cannot write '" + a.out + "'");
   }
   int plot_status = 0;
   if (have_path && !a.plot.empty()) {

@@ -1,9 +1,11 @@
 add_executable(fourws_cli_tests
   test_maneuver_jsonl.cpp
   test_cli_parse.cpp
+  test_plan_cli.cpp
   test_progress_line.cpp
 )
 target_link_libraries(fourws_cli_tests PRIVATE fourws_cli GTest::gtest_main fourws_warnings)
+target_compile_definitions(fourws_cli_tests PRIVATE FOURWS_TEST_MAPS="${PROJECT_SOURCE_DIR}/maps")
 gtest_discover_tests(fourws_cli_tests DISCOVERY_TIMEOUT 60)
 
 # The main job end to end (about 12 s: plan, MuJoCo run, plots and the animation).
