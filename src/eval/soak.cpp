@@ -126,15 +126,23 @@ void runEpisode(const SoakOptions& o, sim::Random& rng, SoakResult& res) {
       in.delta_rate[i] = meas.delta_rate[i] + o.rate_noise * rng.normal();
       in.V[i] = meas.V[i];
     }
-    const bool nan_input = rng.uniform() < o.nan_probability;
-    if (nan_input) {
-      ++res.nan_inputs;
+    // Not in an episode's first input: the audit measures the first command against the wheel
+    // angles the tracker was given then, and a tracker that never saw a wheel's angle cannot
+    // keep to a rate limit from it (it held that wheel at 0). The draws stay the same.
+    const bool nan_drawn = rng.uniform() < o.nan_probability;
+    const bool nan_input = nan_drawn && k > 0;
+    if (nan_drawn) {
+      const std::uint64_t field = rng.nextU64() % 4;
+      const std::size_t wheel = field >= 2 ? static_cast<std::size_t>(rng.nextU64() % kWheels) : 0;
       const double nan = std::numeric_limits<double>::quiet_NaN();
-      switch (rng.nextU64() % 4) {
-        case 0: in.pose.x = nan; break;
-        case 1: in.pose.yaw = nan; break;
-        case 2: in.delta_rate[rng.nextU64() % kWheels] = nan; break;
-        default: in.delta[rng.nextU64() % kWheels] = nan; break;
+      if (nan_input) {
+        ++res.nan_inputs;
+        switch (field) {
+          case 0: in.pose.x = nan; break;
+          case 1: in.pose.yaw = nan; break;
+          case 2: in.delta_rate[wheel] = nan; break;
+          default: in.delta[wheel] = nan; break;
+        }
       }
     }
     tracking::TrackerOutput out;
