@@ -223,6 +223,9 @@ nlohmann::json checkGoals(const std::vector<nlohmann::json>& rows) {
     const std::string n = t;
     goal(n + "_zero_violations", t,
          [](const nlohmann::json& r) { return r["limit_violations"].get<long>() == 0; });
+    // Issue 11: every step solved (no shifted or geometric fallback).
+    goal(n + "_zero_fallbacks", t,
+         [](const nlohmann::json& r) { return r["fallbacks"].get<long>() == 0; });
     // A run that does not end within the finish tolerance is a failed run.
     goal(n + "_all_finished", t,
          [](const nlohmann::json& r) { return r["finished"].get<bool>(); });

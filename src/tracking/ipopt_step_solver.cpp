@@ -194,6 +194,7 @@ class IpoptStepSolver final : public StepSolver {
     }
     out.status = static_cast<int>(st);
     out.converged = st == Ipopt::Solve_Succeeded || st == Ipopt::Solved_To_Acceptable_Level;
+    out.out_of_time = st == Ipopt::Maximum_CpuTime_Exceeded;
     if (Ipopt::IsValid(app_->Statistics())) out.iterations = app_->Statistics()->IterationCount();
     if (t.finalized) std::copy(t.x.begin(), t.x.begin() + n, x);
     t.warm = out.converged && t.finalized;

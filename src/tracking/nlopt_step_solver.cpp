@@ -78,6 +78,7 @@ class NloptStepSolver final : public StepSolver {
       const nlopt::result r = opt.optimize(xv_, f);
       out.status = static_cast<int>(r);
       out.converged = r == nlopt::SUCCESS || r == nlopt::FTOL_REACHED || r == nlopt::XTOL_REACHED;
+      out.out_of_time = r == nlopt::MAXTIME_REACHED;
       std::copy(xv_.begin(), xv_.end(), x);
     } catch (const std::exception&) {
       out.status = -100;  // nlopt reports roundoff, forced stops and failures as exceptions

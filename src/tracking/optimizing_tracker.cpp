@@ -95,7 +95,8 @@ double recoveredError(double e0, double a, double direct, double t, double T) {
 // compared in that chart's scaling (|(c_x, c_y)| = 1). Solves from x and writes the solution
 // back into x in the Direction chart. Returns whether it converged to a feasible point.
 bool solveRadiusAzimuth(detail::StepSolver& solver, const SolverSettings& settings,
-                        detail::StepProblemData d, double* x, int& iterations) {
+                        detail::StepProblemData d, double* x, int& iterations,
+                        bool& out_of_time) {
   Vars start{};
   std::copy(x, x + kMaxVars, start.begin());
   d.chart = IcrChart::RadiusAzimuth;
@@ -118,6 +119,7 @@ bool solveRadiusAzimuth(detail::StepSolver& solver, const SolverSettings& settin
   const detail::StepProblem problem(d);
   const detail::StepSolveOutcome res = solver.solve(problem, x);
   iterations = res.iterations;
+  out_of_time = res.out_of_time;
   const bool ok = res.converged && problem.maxViolation(x) <= kFeasible;
   for (int k = 0; k < d.horizon; ++k) {
     std::array<double, kVarsPerStep> cs{};
@@ -343,10 +345,10 @@ void OptimizingTracker::setUpProblem(const TrackerInput& in, detail::StepProblem
   d.speed_bound = 4.0 * lim.v_max;
   // Soft drive rows: feasible from any measured state whose first arcs are (step_problem.hpp).
   // With the hard rows random_1 (bench track, MuJoCo) fell back 16 times near v_max at the
-  // friction limit and did not finish. SLSQP can report convergence at a point that violates
-  // rows of the soft program (an extreme case in test_step_problem.cpp); solve() checks every
-  // solution's feasibility, so such a step falls back.
-  d.soft_drive = true;
+  // friction limit and did not finish. Ipopt always solves the soft program (3 % more step
+  // time); NLopt the hard one first, whose dense SLSQP step takes a third of the soft one's
+  // time (0.10 against 0.30 ms p50), and the soft one only where that fails (solve()).
+  d.soft_drive = kind_ == SolverKind::Ipopt;
   for (int k = 0; k < d.horizon; ++k) {
     const auto kk = static_cast<std::size_t>(k);
     d.step_dt[kk] = k == 0 ? config_.dt : config_.solver.horizon_step;
@@ -509,11 +511,32 @@ SteeringArc OptimizingTracker::steeringArc(const TrackerInput& in, std::size_t i
 
 bool OptimizingTracker::solve(const detail::StepProblemData& d, double* x, TrackerOutput& out) {
   out.solver_ran = true;
+  Vars start{};
+  std::copy(x, x + kMaxVars, start.begin());
+  bool out_of_time = false;
+  bool ok = solveOnce(d, x, out.iterations, out_of_time);
+  // The hard program failed (NLopt): the soft one from the same start, unless the budget is
+  // spent. SLSQP can report convergence at a point that violates rows of the soft program (an
+  // extreme case in test_step_problem.cpp); solveOnce checks feasibility, so that falls back.
+  if (!ok && !d.soft_drive && !out_of_time) {
+    detail::StepProblemData soft = d;
+    soft.soft_drive = true;
+    std::copy(start.begin(), start.end(), x);
+    const int first = out.iterations;
+    ok = solveOnce(soft, x, out.iterations, out_of_time);
+    out.iterations += first;
+  }
+  return ok;
+}
+
+bool OptimizingTracker::solveOnce(const detail::StepProblemData& d, double* x, int& iterations,
+                                  bool& out_of_time) {
   if (config_.solver.chart == IcrChart::RadiusAzimuth)
-    return solveRadiusAzimuth(*solver_, config_.solver, d, x, out.iterations);
+    return solveRadiusAzimuth(*solver_, config_.solver, d, x, iterations, out_of_time);
   const detail::StepProblem problem(d);
   const detail::StepSolveOutcome res = solver_->solve(problem, x);
-  out.iterations = res.iterations;
+  iterations = res.iterations;
+  out_of_time = res.out_of_time;
   return res.converged && problem.maxViolation(x) <= kFeasible;
 }
 

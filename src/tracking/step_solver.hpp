@@ -14,6 +14,7 @@ struct StepSolveOutcome {
   bool converged = false;  ///< the solver reports (acceptable) success
   int iterations = 0;      ///< Ipopt iterations, NLopt objective evaluations
   int status = 0;          ///< the solver's own status code
+  bool out_of_time = false;  ///< stopped by max_cpu_time
 };
 
 class StepSolver {

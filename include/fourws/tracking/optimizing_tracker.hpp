@@ -89,6 +89,7 @@ class OptimizingTracker final : public Tracker {
   /// Wheel i's steering arc at the end of horizon step k, `elapsed` s from now.
   SteeringArc steeringArc(const TrackerInput& in, std::size_t i, int k, double elapsed) const;
   bool solve(const detail::StepProblemData& d, double* x, TrackerOutput& out);
+  bool solveOnce(const detail::StepProblemData& d, double* x, int& iterations, bool& out_of_time);
   TrackerStatus fallBack(const detail::StepProblemData& d, const double* start, double* x);
   void geometricFallback(const PerWheel<double>& branch, double* x);
   // The receding horizon (horizon_tracking.cpp), instead of the short program's steps.
