@@ -51,7 +51,7 @@ double brakedSteerTowards(const RobotLimits& lim, double prev, double target, do
   const double D = std::abs(target - prev);
   // Under b the whole distance: the previous step met the braking bound, so it differs from
   // this one by at most b (its largest value minus D peaks at b / 2).
-  const double u = D <= b ? D : std::min(D, brakingStep(D, b));
+  const double u = D <= b ? D : brakingStep(D, b);  // brakingStep(D, b) < D
   return target >= prev ? prev + u : prev - u;
 }
 

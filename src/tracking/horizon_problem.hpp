@@ -74,9 +74,6 @@ constexpr int horizonStepOf(int j) {
     if (j < horizonOffset(k + 1)) return k;
   return kSoftSteps + (j - horizonOffset(kSoftSteps)) / kHorizonVars;
 }
-/// A slack of 1 is an excess of 1 / kSlackUnit of its row's bound (keeps the objective's
-/// gradient in the slacks at slack_weight / kSlackUnit, within Ipopt's gradient scaling).
-inline constexpr double kSlackUnit = 100.0;
 inline constexpr int kHorizonRows = 32;
 
 struct HorizonData {
@@ -99,7 +96,7 @@ struct HorizonData {
   double speed_bound = 3.0, chart_bound = 10.0, pose_bound = 1e6;
   double norm_eps = 1e-3;
   /// Objective per unit of a soft row's excess relative to its bound (exact L1 penalty).
-  double slack_weight = 1e4;
+  double slack_weight = kSlackWeight;
   mutable std::vector<double> scratch;  ///< maxViolation's buffers (no allocation per step)
   /// Sizes the step vectors for `n` steps (keeps their capacity).
   void resize(int n);

@@ -319,8 +319,9 @@ TrackerStatus OptimizingTracker::track(const TrackerInput& in, double tau, Track
   setTargets(in, tau, d);
   setSteeringArcs(in, d);
   const Vars start = x;
-  const TrackerStatus result =
-      solve(d, x.data(), out) ? TrackerStatus::Working : fallBack(d, start.data(), x.data());
+  const TrackerStatus result = solve(d, start.data(), x.data(), out)
+                                   ? TrackerStatus::Working
+                                   : fallBack(d, start.data(), x.data());
   const TrackerStatus r = command(in, x.data(), result, out);
   std::copy(x.begin(), x.end(), plan_->x.begin());
   plan_->valid = true;
@@ -509,10 +510,9 @@ SteeringArc OptimizingTracker::steeringArc(const TrackerInput& in, std::size_t i
   return arc;
 }
 
-bool OptimizingTracker::solve(const detail::StepProblemData& d, double* x, TrackerOutput& out) {
+bool OptimizingTracker::solve(const detail::StepProblemData& d, const double* start, double* x,
+                              TrackerOutput& out) {
   out.solver_ran = true;
-  Vars start{};
-  std::copy(x, x + kMaxVars, start.begin());
   bool out_of_time = false;
   bool ok = solveOnce(d, x, out.iterations, out_of_time);
   // The hard program failed (NLopt): the soft one from the same start, unless the budget is
@@ -521,7 +521,7 @@ bool OptimizingTracker::solve(const detail::StepProblemData& d, double* x, Track
   if (!ok && !d.soft_drive && !out_of_time) {
     detail::StepProblemData soft = d;
     soft.soft_drive = true;
-    std::copy(start.begin(), start.end(), x);
+    std::copy(start, start + kMaxVars, x);
     const int first = out.iterations;
     ok = solveOnce(soft, x, out.iterations, out_of_time);
     out.iterations += first;

@@ -153,10 +153,10 @@ bool softRow(const StepProblemData& d, int c) {
 int slackVar(const StepProblemData& d, int c, bool minus) {
   return kVarsPerStep * d.horizon + 2 * (c - kFirstDriveRow) + (minus ? 1 : 0);
 }
-// A soft row's slack term dv_0 (sigma- - sigma+) / kStepSlackUnit: the coefficient of sigma+.
-double slackCoefficient(const StepProblemData& d) { return -d.dv_max[0] / kStepSlackUnit; }
+// A soft row's slack term dv_0 (sigma- - sigma+) / kSlackUnit: the coefficient of sigma+.
+double slackCoefficient(const StepProblemData& d) { return -d.dv_max[0] / kSlackUnit; }
 // The exact L1 penalty on the slacks (linear: no Hessian).
-double slackGradient(const StepProblemData& d) { return d.slack_weight / kStepSlackUnit; }
+double slackGradient(const StepProblemData& d) { return d.slack_weight / kSlackUnit; }
 
 // Constraint c as a jet of its local variables: prev step's 4 (coupled only) then its step's 4.
 template <int L, bool H>
@@ -308,14 +308,14 @@ void StepProblem::constraintValues(const double* x, double* g) const {
 
 int StepProblem::jacobianNonzeros() const {
   int n = 0;
-  int deps[10];
+  int deps[kMaxDependencies];
   for (int c = 0; c < constraints(); ++c) n += dependencies(c, deps);
   return n;
 }
 
 void StepProblem::jacobianStructure(int* rows, int* cols) const {
   int n = 0;
-  int deps[10];
+  int deps[kMaxDependencies];
   for (int c = 0; c < constraints(); ++c) {
     const int nd = dependencies(c, deps);
     for (int a = 0; a < nd; ++a) {
@@ -327,7 +327,7 @@ void StepProblem::jacobianStructure(int* rows, int* cols) const {
 }
 
 void StepProblem::jacobianValues(const double* x, double* values) const {
-  int deps[10];
+  int deps[kMaxDependencies];
   int n = 0;
   for (int c = 0; c < constraints(); ++c) {
     const int nd = dependencies(c, deps);
@@ -395,7 +395,7 @@ void StepProblem::hessianValues(const double* x, double obj_factor, const double
       default: objectiveHessianN<24>(d_, x, obj_factor, lower.data()); break;
     }
   }
-  int deps[10];
+  int deps[kMaxDependencies];
   for (int c = 0; c < constraints(); ++c) {
     if (linearRow(d_, c) || lambda[c] == 0.0) continue;
     // The slacks (last among the dependencies) enter linearly.

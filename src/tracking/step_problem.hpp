@@ -57,8 +57,13 @@ inline constexpr int kConstraintsPerStep = 21;
 inline constexpr int kDriveSlacks = 8;  ///< soft_drive: two per wheel, after the steps' variables
 inline constexpr int kMaxMotionVars = kMaxHorizon * kVarsPerStep;
 inline constexpr int kMaxVars = kMaxMotionVars + kDriveSlacks;
-/// A slack of 1 is an excess of 1 / kStepSlackUnit of its row's bound.
-inline constexpr double kStepSlackUnit = 100.0;
+/// A slack of 1 is an excess of 1 / kSlackUnit of its row's bound (keeps the objective's
+/// gradient in the slacks at slack_weight / kSlackUnit, within Ipopt's gradient scaling); the
+/// short program's and the horizon's soft rows alike.
+inline constexpr double kSlackUnit = 100.0;
+/// Objective per unit of a soft row's excess relative to its bound (exact L1 penalty), both
+/// programs' default.
+inline constexpr double kSlackWeight = 1e4;
 inline constexpr int kMaxConstraints = kMaxHorizon * kConstraintsPerStep;
 
 struct StepTarget {
@@ -97,7 +102,7 @@ struct StepProblemData {
   std::array<double, kMaxHorizon> sigma{};  ///< RadiusAzimuth: (-1)^d of each step
   double radius_min = 1e-3, radius_max = 1e3;  ///< RadiusAzimuth: bounds on R
   bool soft_drive = false;  ///< step 0's drive rows soft (header comment)
-  double slack_weight = 1e4;  ///< objective per unit of a soft row's excess over its bound
+  double slack_weight = kSlackWeight;  ///< objective per unit of a soft row's excess over its bound
 };
 
 /// RadiusAzimuth: step variables (R, beta, 0, V) of a Direction-chart step (c, s), for the
@@ -140,9 +145,11 @@ class StepProblem final : public Program {
   /// Largest violation of the constraints (and bounds) at x.
   double maxViolation(const double* x) const override;
 
-  /// Variables a constraint depends on (global indices): its steps' variables, then its
-  /// slacks (sigma+, sigma-) if it has any.
+  /// Variables a constraint depends on (global indices, at most kMaxDependencies): its steps'
+  /// variables, then its slacks (sigma+, sigma-) if it has any.
   int dependencies(int constraint, int* vars) const;
+  /// A coupled row's two steps (8), or a soft row's step and slacks (6).
+  static constexpr int kMaxDependencies = 8;
   /// The largest slack of x (0: x meets the hard program's rows).
   double maxSlack(const double* x) const;
 

@@ -190,7 +190,7 @@ TEST(StepProblem, SoftDriveRowsAddEightSlacksOnTheFirstStepOnly) {
         EXPECT_LT(deps[static_cast<std::size_t>(a)], 12) << c;
       }
   }
-  // A slack moves its row by its bound / kStepSlackUnit per unit, and costs slack_weight / unit.
+  // A slack moves its row by its bound / kSlackUnit per unit, and costs slack_weight / unit.
   std::vector<double> x = test::randomPoint(rng, 20), g0(63), g1(63);
   for (int j = 12; j < 20; ++j) x[static_cast<std::size_t>(j)] = 0.0;
   p.constraintValues(x.data(), g0.data());
@@ -198,12 +198,12 @@ TEST(StepProblem, SoftDriveRowsAddEightSlacksOnTheFirstStepOnly) {
   EXPECT_EQ(p.maxSlack(x.data()), 0.0);
   x[14] = 2.0;  // wheel 1's sigma+
   p.constraintValues(x.data(), g1.data());
-  EXPECT_NEAR(g1[18] - g0[18], -2.0 * d.dv_max[0] / kStepSlackUnit, 1e-15);
+  EXPECT_NEAR(g1[18] - g0[18], -2.0 * d.dv_max[0] / kSlackUnit, 1e-15);
   for (int c = 0; c < 63; ++c)
     if (c != 18) {
       EXPECT_EQ(g1[static_cast<std::size_t>(c)], g0[static_cast<std::size_t>(c)]) << c;
     }
-  EXPECT_NEAR(p.objective(x.data()) - J0, 2.0 * d.slack_weight / kStepSlackUnit, 1e-9);
+  EXPECT_NEAR(p.objective(x.data()) - J0, 2.0 * d.slack_weight / kSlackUnit, 1e-9);
   EXPECT_EQ(p.maxSlack(x.data()), 2.0);
 }
 

@@ -88,7 +88,8 @@ class OptimizingTracker final : public Tracker {
   void setSteeringArcs(const TrackerInput& in, detail::StepProblemData& d) const;
   /// Wheel i's steering arc at the end of horizon step k, `elapsed` s from now.
   SteeringArc steeringArc(const TrackerInput& in, std::size_t i, int k, double elapsed) const;
-  bool solve(const detail::StepProblemData& d, double* x, TrackerOutput& out);
+  /// Solves from x (equal to `start`, which the retry starts from again).
+  bool solve(const detail::StepProblemData& d, const double* start, double* x, TrackerOutput& out);
   bool solveOnce(const detail::StepProblemData& d, double* x, int& iterations, bool& out_of_time);
   TrackerStatus fallBack(const detail::StepProblemData& d, const double* start, double* x);
   void geometricFallback(const PerWheel<double>& branch, double* x);
