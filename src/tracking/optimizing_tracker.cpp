@@ -160,6 +160,7 @@ void OptimizingTracker::restart() {
   prev_ = WheelCommands{};
   prev_rate_ = {};
   prev_chart_ = {1.0, 0.0, 0.0};
+  lag_chart_ = prev_chart_;
   *plan_ = detail::StepPlan{};
   horizon_->plan_valid = false;
   solver_->forgetWarmStart();
@@ -264,6 +265,7 @@ TrackerStatus OptimizingTracker::resteer(const TrackerInput& in, double tau, Tra
       clock_.release();
       mode_ = TrackerMode::Tracking;
       prev_chart_ = ref_.sample(leg.t_begin).chart;
+      lag_chart_ = prev_chart_.normalized();  // the wheels are at the leg's start angles
       plan_->valid = false;
       horizon_->plan_valid = false;
       solver_->forgetWarmStart();
@@ -316,6 +318,10 @@ TrackerStatus OptimizingTracker::track(const TrackerInput& in, double tau, Track
   Vars x{};
   setUpProblem(in, d);
   warmStart(d, x.data());
+  if (d.lag) {  // onto step 0's plane, as its command
+    const double dn = d.plane[0].dot(lag_chart_);
+    if (std::abs(dn) > 0.2) d.lag_chart = lag_chart_ / dn; else d.lag = false;
+  }
   setTargets(in, tau, d);
   setSteeringArcs(in, d);
   const Vars start = x;
@@ -344,6 +350,8 @@ void OptimizingTracker::setUpProblem(const TrackerInput& in, detail::StepProblem
   d.chart_prev = prev_chart_;
   d.weights = config_.weights;
   d.speed_bound = 4.0 * lim.v_max;
+  const double lag_tau = modelledLag();
+  d.lag = lag_tau > 0.0 && config_.solver.chart == IcrChart::Direction;
   // Soft drive rows: feasible from any measured state whose first arcs are (step_problem.hpp).
   // With the hard rows random_1 (bench track, MuJoCo) fell back 16 times near v_max at the
   // friction limit and did not finish. Ipopt always solves the soft program (3 % more step
@@ -355,6 +363,11 @@ void OptimizingTracker::setUpProblem(const TrackerInput& in, detail::StepProblem
     d.step_dt[kk] = k == 0 ? config_.dt : config_.solver.horizon_step;
     const double dv = lim.drive_accel_max * d.step_dt[kk] * kMargin;
     d.dv_max[kk] = std::max(0.5 * dv, dv - kDriveSlack);
+    if (d.lag) {
+      const double g = -std::expm1(-d.step_dt[kk] / lag_tau);
+      d.lag_end[kk] = g;
+      d.lag_mean[kk] = 1.0 - lag_tau * g / d.step_dt[kk];
+    }
   }
 }
 
@@ -476,6 +489,11 @@ void OptimizingTracker::setSteeringArcs(const TrackerInput& in,
       d.cone_hi[kk][i] = branch[i] * unit(arc.hi);
     }
   }
+}
+
+// The steering lag the short program predicts (s; 0: none).
+double OptimizingTracker::modelledLag() const {
+  return config_.steer_lag_share * config_.limits.steer_lag_tau;
 }
 
 SteeringArc OptimizingTracker::steeringArc(const TrackerInput& in, std::size_t i, int k,
@@ -610,6 +628,13 @@ TrackerStatus OptimizingTracker::command(const TrackerInput& in, double* x, Trac
   out.twist = moving ? twist : Twist{};
   finishOutput(in, cmd, out);
   prev_chart_ = c.normalized();
+  if (const double lag_tau = modelledLag(); lag_tau > 0.0) {
+    // The wheels' motion one period on: the lag of the command (unit charts, one hemisphere).
+    const Eigen::Vector3d cmd_dir = prev_chart_.dot(lag_chart_) < 0.0 ? Eigen::Vector3d(-prev_chart_) : prev_chart_;
+    const double g = -std::expm1(-config_.dt / lag_tau);
+    const Eigen::Vector3d a = lag_chart_ + g * (cmd_dir - lag_chart_);
+    if (a.norm() > 1e-9) lag_chart_ = a.normalized();
+  }
   return result;
 }
 

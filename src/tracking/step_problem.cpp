@@ -37,27 +37,38 @@ T objectiveT(const StepProblemData& d, const T* x) {
   T px(d.start.x), py(d.start.y), yaw(d.start.yaw);
   T J(0.0);
   T cx_prev(d.chart_prev.x()), cy_prev(d.chart_prev.y()), cw_prev(d.chart_prev.z());
+  T ax(d.lag_chart.x()), ay(d.lag_chart.y()), aw(d.lag_chart.z());  // the wheels' motion (lag)
   const TrackerWeights& w = d.weights;
   for (int k = 0; k < d.horizon; ++k) {
     T cx, cy, cw, s;
     stepMotion(d, k, x + 4 * k, cx, cy, cw, s);
     const StepTarget& r = d.target[static_cast<std::size_t>(k)];
     const double h = d.step_dt[static_cast<std::size_t>(k)];
-    const T vx = s * cx, vy = s * cy, wp = s * cw;  // twist in the chart: (vx, vy, omega p)
+    T ex = cx, ey = cy, ew = cw;  // the motion made: the command's, or its lag
+    if (d.lag) {
+      const double m = d.lag_mean[static_cast<std::size_t>(k)], g = d.lag_end[static_cast<std::size_t>(k)];
+      ex = ax + m * (cx - ax);
+      ey = ay + m * (cy - ay);
+      ew = aw + m * (cw - aw);
+      ax = ax + g * (cx - ax);
+      ay = ay + g * (cy - ay);
+      aw = aw + g * (cw - aw);
+    }
+    const T vx = s * ex, vy = s * ey, wp = s * ew;  // twist in the chart: (vx, vy, omega p)
     const T om = wp * (1.0 / d.p);
     const T mid = yaw + om * (0.5 * h);  // midpoint rule of the SE(2) arc
     const T cm = cos(mid), sm = sin(mid);
     px = px + h * (cm * vx - sm * vy);
     py = py + h * (sm * vx + cm * vy);
     yaw = yaw + h * om;
-    const T ex = px - r.x, ey = py - r.y;
-    const T ea = r.cos_chi * ex + r.sin_chi * ey;
-    const T ec = r.cos_chi * ey - r.sin_chi * ex;
+    const T ox = px - r.x, oy = py - r.y;
+    const T ea = r.cos_chi * ox + r.sin_chi * oy;
+    const T ec = r.cos_chi * oy - r.sin_chi * ox;
     const T eh = (yaw - r.yaw) * d.p;
     J += w.cross_track * (ec * ec) + w.along_track * (ea * ea) + w.heading * (eh * eh);
     const T tx = vx - r.twist.x(), ty = vy - r.twist.y(), tw = wp - r.twist.z();
     J += w.twist * (tx * tx + ty * ty + tw * tw);
-    const T qx = cx - r.chart.x(), qy = cy - r.chart.y(), qw = cw - r.chart.z();
+    const T qx = ex - r.chart.x(), qy = ey - r.chart.y(), qw = ew - r.chart.z();
     J += w.icr * (qx * qx + qy * qy + qw * qw);
     const T dx = cx - cx_prev, dy = cy - cy_prev, dw = cw - cw_prev;
     J += w.icr_change * (dx * dx + dy * dy + dw * dw);

@@ -32,6 +32,12 @@
 // of the SE(2) motion), cross-track and along-track in the reference's travel direction plus
 // p * heading; twist error (speed tracking); distance of c_k to the reference direction;
 // change of c between steps (steering motion).
+// Steering lag (lag): the wheels follow their commands with a first-order lag tau, so the
+// motion of step k is not c_k's but e_k = a_k + m_k (c_k - a_k), where a_k is the motion the
+// wheels make at the step's start (a_0 = lag_chart, a_k+1 = a_k + g_k (c_k - a_k)),
+// g_k = 1 - exp(-h_k / tau) and m_k = 1 - tau g_k / h_k its mean over the step (the lag of
+// each wheel's velocity, which is linear in c). The pose, twist and reference-direction terms
+// use e_k; the rows and the steering-motion term keep the commands c_k.
 //
 // The RadiusAzimuth chart (IcrChart, for the benchmark's comparison only) keeps the same
 // layout, constraints and objective but reads step k's variables as (R, beta_R, z, V):
@@ -102,6 +108,11 @@ struct StepProblemData {
   std::array<double, kMaxHorizon> sigma{};  ///< RadiusAzimuth: (-1)^d of each step
   double radius_min = 1e-3, radius_max = 1e3;  ///< RadiusAzimuth: bounds on R
   bool soft_drive = false;  ///< step 0's drive rows soft (header comment)
+  /// Steering lag (header comment): the motion the wheels make at the start, on step 0's
+  /// plane, and per step the lag's mean and end shares of the way to the step's command.
+  bool lag = false;
+  Eigen::Vector3d lag_chart{1.0, 0.0, 0.0};
+  std::array<double, kMaxHorizon> lag_mean{}, lag_end{};
   double slack_weight = kSlackWeight;  ///< objective per unit of a soft row's excess over its bound
 };
 

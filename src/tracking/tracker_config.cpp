@@ -73,6 +73,7 @@ void TrackerConfig::validate() const {
     detail::invalid("reference_margin", reference_margin, "in (0, 1]");
   detail::requireRange("recovery_time_constant", recovery_time_constant, 0.0, 10.0,
                        "in [0, 10] s");
+  detail::requireRange("steer_lag_share", steer_lag_share, 0.0, 1.0, "in [0, 1]");
   detail::requireFinitePositive("align_tolerance", align_tolerance);
   detail::requireFinitePositive("finish_position_tolerance", finish_position_tolerance);
   detail::requireFinitePositive("finish_heading_tolerance", finish_heading_tolerance);

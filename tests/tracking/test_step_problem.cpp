@@ -63,6 +63,16 @@ TEST(StepProblem, DerivativesMatchFiniteDifferences) {
     const bool rbeta = trial % 3 == 2;
     StepProblemData d = randomData(rng, H);
     d.soft_drive = trial % 2 == 1;  // step 0's drive rows with their slacks
+    if (!rbeta && (trial / 3) % 2 == 1) {
+      // The steering lag (its own draws: the other trials' data stay as they were).
+      sim::Random lr(1000 + static_cast<std::uint64_t>(trial));
+      d.lag = true;
+      d.lag_chart = Eigen::Vector3d(lr.uniform() - 0.5, lr.uniform() - 0.5, lr.uniform() - 0.5).normalized();
+      for (std::size_t k = 0; k < kMaxHorizon; ++k) {
+        d.lag_end[k] = 0.1 + 0.9 * lr.uniform();
+        d.lag_mean[k] = 0.1 + 0.9 * lr.uniform();
+      }
+    }
     if (rbeta) {
       d.chart = IcrChart::RadiusAzimuth;
       // Four draws (the cases as they were before kMaxHorizon grew to 6).
@@ -146,6 +156,45 @@ TEST(StepProblem, DerivativesMatchFiniteDifferences) {
         EXPECT_NEAR((gp2[static_cast<std::size_t>(r)] - gm2[static_cast<std::size_t>(r)]) / (2 * h), 0.0, 1e-6)
             << "trial " << trial << " H(" << r << "," << j << ")";
     }
+  }
+}
+
+// The steering lag moves only the predicted motion: with shares of 1 (no lag) the objective is
+// the plain one, and with the wheels' motion equal to a constant command the prediction is
+// that command's at any shares; a command away from the wheels' motion is seen to take effect
+// only partly (the pose error of a lagging turn differs). The rows never change.
+TEST(StepProblem, SteeringLagChangesOnlyThePredictedMotion) {
+  sim::Random rng(23);
+  for (int trial = 0; trial < 40; ++trial) {
+    const int H = 1 + trial % 4;
+    StepProblemData d = randomData(rng, H);
+    std::vector<double> x = test::randomPoint(rng, StepProblem(d).variables());
+    StepProblemData none = d, full = d, same = d;
+    full.lag = true;
+    full.lag_chart = Eigen::Vector3d(rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5);
+    full.lag_end.fill(1.0);
+    full.lag_mean.fill(1.0);
+    EXPECT_NEAR(StepProblem(full).objective(x.data()), StepProblem(none).objective(x.data()),
+                1e-9 * (1.0 + std::abs(StepProblem(none).objective(x.data()))));
+    // Every step the same command, the wheels already making it.
+    for (int k = 1; k < H; ++k)
+      for (int j = 0; j < 4; ++j) x[static_cast<std::size_t>(4 * k + j)] = x[static_cast<std::size_t>(j)];
+    same.lag = true;
+    same.lag_chart = Eigen::Vector3d(x[0], x[1], x[2]);
+    for (std::size_t k = 0; k < kMaxHorizon; ++k) {
+      same.lag_end[k] = 0.2 + 0.6 * rng.uniform();
+      same.lag_mean[k] = 0.1 + 0.6 * rng.uniform();
+    }
+    const double plain = StepProblem(none).objective(x.data());
+    EXPECT_NEAR(StepProblem(same).objective(x.data()), plain, 1e-9 * (1.0 + std::abs(plain)));
+    StepProblemData lagging = same;
+    lagging.lag_chart = Eigen::Vector3d(x[0] + 0.3, x[1] - 0.2, x[2] + 0.5);
+    EXPECT_GT(std::abs(StepProblem(lagging).objective(x.data()) - plain), 1e-9);
+    const int m = StepProblem(none).constraints();
+    std::vector<double> g0(static_cast<std::size_t>(m)), g1(static_cast<std::size_t>(m));
+    StepProblem(none).constraintValues(x.data(), g0.data());
+    StepProblem(lagging).constraintValues(x.data(), g1.data());
+    EXPECT_EQ(g0, g1);
   }
 }
 

@@ -48,6 +48,8 @@ TEST(TrackerConfig, BadFieldsAreNamed) {
       {"flip_hysteresis", [](TrackerConfig& c) { c.flip_hysteresis = 1.0; }},
       {"resteer_angle", [](TrackerConfig& c) { c.resteer_angle = 0.0; }},
       {"reference_margin", [](TrackerConfig& c) { c.reference_margin = 1.5; }},
+      {"steer_lag_share", [](TrackerConfig& c) { c.steer_lag_share = -0.5; }},
+      {"steer_lag_share", [](TrackerConfig& c) { c.steer_lag_share = NAN; }},
       {"align_tolerance", [](TrackerConfig& c) { c.align_tolerance = 0.0; }},
   };
   for (const Case& k : cases) {

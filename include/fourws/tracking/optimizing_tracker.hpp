@@ -88,6 +88,7 @@ class OptimizingTracker final : public Tracker {
   void setSteeringArcs(const TrackerInput& in, detail::StepProblemData& d) const;
   /// Wheel i's steering arc at the end of horizon step k, `elapsed` s from now.
   SteeringArc steeringArc(const TrackerInput& in, std::size_t i, int k, double elapsed) const;
+  double modelledLag() const;
   /// Solves from x (equal to `start`, which the retry starts from again).
   bool solve(const detail::StepProblemData& d, const double* start, double* x, TrackerOutput& out);
   bool solveOnce(const detail::StepProblemData& d, double* x, int& iterations, bool& out_of_time);
@@ -115,6 +116,8 @@ class OptimizingTracker final : public Tracker {
   WheelCommands prev_;
   PerWheel<double> prev_rate_{};  ///< steering rate of prev_ (from the command before), rad/s
   Eigen::Vector3d prev_chart_{1.0, 0.0, 0.0};
+  /// The motion the wheels make as they lag the commands (steer_lag_share): unit chart.
+  Eigen::Vector3d lag_chart_{1.0, 0.0, 0.0};
 };
 
 }  // namespace fourws::tracking
