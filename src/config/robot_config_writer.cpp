@@ -78,6 +78,7 @@ std::string robotConfigToYaml(const RobotConfig& c) {
     << "    max_iterations: " << t.solver.max_iterations << "\n"
     << "    max_cpu_time: " << num(t.solver.max_cpu_time) << "\n"
     << "  flip_hysteresis: " << num(t.flip_hysteresis) << "\n"
+    << "  flip_drift: " << num(t.flip_drift) << "\n"
     << "  resteer_angle: " << num(t.resteer_angle) << "\n"
     << "  reference_margin: " << num(t.reference_margin) << "\n"
     << "  recovery_time_constant: " << num(t.recovery_time_constant) << "\n"

@@ -72,9 +72,10 @@ class Reader {
   }
 
   // A number whose range the library struct's validate() checks (named after the key).
-  double number(const std::string& key, const char* unit, double fallback) {
+  double number(const std::string& key, const char* unit, double fallback,
+                Infinity inf = Infinity::Reject) {
     const auto n = f_.take(key);
-    return n ? readNumber(src_, f_.keyOf(key), *n, unit) : fallback;
+    return n ? readNumber(src_, f_.keyOf(key), *n, unit, inf) : fallback;
   }
 
   double angle(const std::string& key, double fallback) {
@@ -221,6 +222,7 @@ void readTracker(YamlSource& src, Reader& top, RobotConfig& c) {
     s->finish();
   }
   t.flip_hysteresis = r.angle("flip_hysteresis", t.flip_hysteresis);
+  t.flip_drift = r.number("flip_drift", "m", t.flip_drift, Infinity::Allow);
   t.resteer_angle = r.angle("resteer_angle", t.resteer_angle);
   t.reference_margin = r.number("reference_margin", "", t.reference_margin);
   t.recovery_time_constant =

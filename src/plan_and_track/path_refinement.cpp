@@ -90,6 +90,16 @@ double objectiveOf(const tracking::ReferenceTrajectory* ref, const tracking::Tra
   return T + cost + options.travel_weight * turned;
 }
 
+// The search times its trials without the drift flips (flip_drift): its range-margin cost
+// stands for them, and a trial that turns the body off the range's end passes through states
+// a little past it, which the drift flips would charge a stop each (measured: the crab of
+// PathRefinement.KeepsTheWheelsOffTheSteeringRangesEnds stayed at the end).
+tracking::TrackerConfig searchConfig(const tracking::TrackerConfig& config) {
+  tracking::TrackerConfig c = config;
+  c.flip_drift = kInf;
+  return c;
+}
+
 std::optional<tracking::ReferenceTrajectory> timed(const std::vector<Pose2>& path,
                                                    const tracking::TrackerConfig& config) {
   try {
@@ -127,15 +137,17 @@ Section evaluate(const std::vector<Pose2>& path, int from, int to, const trackin
 
 }  // namespace
 
-double refineObjective(const std::vector<Pose2>& path, const tracking::TrackerConfig& config,
+double refineObjective(const std::vector<Pose2>& path, const tracking::TrackerConfig& tracker_config,
                        const RefineOptions& options, double* duration) {
+  const tracking::TrackerConfig config = searchConfig(tracker_config);
   const auto ref = timed(path, config);
   if (duration) *duration = ref ? ref->duration() : std::numeric_limits<double>::infinity();
   return ref ? objectiveOf(&*ref, config, options) : std::numeric_limits<double>::infinity();
 }
 
-RefineResult refinePath(const std::vector<Pose2>& path, const tracking::TrackerConfig& config,
+RefineResult refinePath(const std::vector<Pose2>& path, const tracking::TrackerConfig& tracker_config,
                         const maps::FootprintChecker& checker, const RefineOptions& o) {
+  const tracking::TrackerConfig config = searchConfig(tracker_config);
   validate(o);
   if (path.size() < 2) throw std::invalid_argument("path: needs at least two poses");
   const auto t0 = std::chrono::steady_clock::now();

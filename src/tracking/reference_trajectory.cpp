@@ -134,7 +134,7 @@ ReferenceTrajectory ReferenceTrajectory::build(const std::vector<Pose2>& poses,
 
   // Legs: walk the segments keeping each wheel's branch (hysteresis), start a new leg where a
   // wheel would need an angle more than flip_hysteresis outside the steering range a command
-  // may use, [lo, hi] = [commandMin(), commandMax()] ([-pi/2, pi/2] for the constrained
+  // may use (or has been held at its end for flip_drift of drift), [lo, hi] = [commandMin(), commandMax()] ([-pi/2, pi/2] for the constrained
   // algorithm, narrower for a robot with a narrower range), and the other branch is nearer to
   // the range; or where the angles jump. Where neither branch fits (a range narrower than pi),
   // the angle is clamped into [lo, hi] and the wheel slips.
@@ -165,6 +165,19 @@ ReferenceTrajectory ReferenceTrajectory::build(const std::vector<Pose2>& poses,
     }
     return n;
   };
+  // Path drift of each wheel held at the range's end on its branch since it left the range:
+  // its travel times the sine of the angle it lacks, summed (a flip once it passes flip_drift).
+  PerWheel<double> drift{};
+  const double drift_budget = config.flip_drift;
+  const auto driftOf = [&](std::size_t j, std::size_t k, double b) {
+    return wdir[j][k].norm() * std::sin(std::min(outside(angleOn(j, k, b)), 0.5 * kPi));
+  };
+  const auto flipNow = [&](std::size_t j, std::size_t k, double b) {
+    const double a = angleOn(j, k, b), af = angleOn(j, k, -b);
+    if (wantsFlip(a, af)) return true;
+    const double out = outside(a);
+    return out > 0.0 && outside(af) < out && drift[k] + driftOf(j, k, b) > drift_budget;
+  };
   std::vector<PerWheel<double>> seg_delta(M);
   std::vector<double> junction(M + 1, 0.0);  // largest angle change at node j within a leg
   std::vector<bool> stop(M + 1, false);
@@ -182,7 +195,7 @@ ReferenceTrajectory ReferenceTrajectory::build(const std::vector<Pose2>& poses,
         const auto k = static_cast<std::size_t>(i);
         if (wdir[j][k].norm() <= singular * scale) continue;
         const double a = angleIn(i, branch[k]);
-        if (wantsFlip(a, angleIn(i, -branch[k]))) new_leg = true;
+        if (flipNow(j, k, branch[k])) new_leg = true;
         jump = std::max(jump, std::abs(std::clamp(a, lo, hi) - prev_delta[k]));
       }
       if (jump > config.resteer_angle) new_leg = true;
@@ -192,14 +205,13 @@ ReferenceTrajectory ReferenceTrajectory::build(const std::vector<Pose2>& poses,
       bool forced = false;  // some wheel must flip here: the robot stops for pi anyway
       for (int i = 0; i < kWheels && j > 0; ++i) {
         const auto k = static_cast<std::size_t>(i);
-        forced = forced || (branch[k] != 0.0 && wdir[j][k].norm() > singular * scale &&
-                            wantsFlip(angleIn(i, branch[k]), angleIn(i, -branch[k])));
+        forced = forced || (branch[k] != 0.0 && wdir[j][k].norm() > singular * scale && flipNow(j, k, branch[k]));
       }
       for (int i = 0; i < kWheels; ++i) {
         const auto k = static_cast<std::size_t>(i);
         const Eigen::Vector2d& v = wdir[j][k];
-        if (forced && branch[k] != 0.0 && v.norm() > singular * scale &&
-            !wantsFlip(angleIn(i, branch[k]), angleIn(i, -branch[k])) && outside(angleIn(i, -branch[k])) == 0.0 &&
+        if (forced && branch[k] != 0.0 && v.norm() > singular * scale && !flipNow(j, k, branch[k]) &&
+            outside(angleIn(i, -branch[k])) == 0.0 &&
             (outside(angleIn(i, branch[k])) > 0.0 ||
              branchRun(wdir, j, k, -branch[k]) > branchRun(wdir, j, k, branch[k]))) {
           // Look-ahead: a wheel that would flip a little later flips in this stop instead; so
@@ -212,11 +224,11 @@ ReferenceTrajectory ReferenceTrajectory::build(const std::vector<Pose2>& poses,
           branch[k] = v.x() >= 0.0 ? 1.0 : -1.0;
           if (outside(angleIn(i, -branch[k])) < outside(angleIn(i, branch[k])))
             branch[k] = -branch[k];
-        } else if (v.norm() > singular * scale &&
-                   wantsFlip(angleIn(i, branch[k]), angleIn(i, -branch[k]))) {
+        } else if (v.norm() > singular * scale && flipNow(j, k, branch[k])) {
           branch[k] = -branch[k];
         }
       }
+      drift = {};
       if (j > 0) {
         stop[j] = true;
         legs.back().last_segment = static_cast<int>(j) - 1;
@@ -232,6 +244,10 @@ ReferenceTrajectory ReferenceTrajectory::build(const std::vector<Pose2>& poses,
                             ? prev_delta[k]  // singular wheel: holds its angle
                             : std::clamp(angleIn(i, branch[k]), lo, hi);
     }
+    for (std::size_t k = 0; k < kWheels; ++k)
+      drift[k] = outside(angleOn(j, k, branch[k])) > 0.0 && wdir[j][k].norm() > singular * scale
+                     ? drift[k] + driftOf(j, k, branch[k])
+                     : 0.0;
     if (new_leg) legs.back().start_delta = seg_delta[j];
     prev_delta = seg_delta[j];
     ref.segments_[j].leg = static_cast<int>(legs.size()) - 1;

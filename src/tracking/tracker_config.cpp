@@ -67,6 +67,7 @@ void TrackerConfig::validate() const {
   weights.validate();
   solver.validate();
   detail::requireRange("flip_hysteresis", flip_hysteresis, 0.0, 0.3, "in [0, 0.3] rad");
+  if (std::isnan(flip_drift) || flip_drift < 0.0) detail::invalid("flip_drift", flip_drift, ">= 0 m (+inf: off)");
   if (!std::isfinite(resteer_angle) || !(resteer_angle > 0.0) || resteer_angle > kPi)
     detail::invalid("resteer_angle", resteer_angle, "in (0, pi] rad");
   if (!std::isfinite(reference_margin) || !(reference_margin > 0.0) || reference_margin > 1.0)

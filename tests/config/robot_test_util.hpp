@@ -62,6 +62,7 @@ inline void expectSameRobot(const RobotConfig& a, const RobotConfig& b) {
   EXPECT_EQ(s.solver.max_iterations, t.solver.max_iterations);
   EXPECT_EQ(s.solver.max_cpu_time, t.solver.max_cpu_time);
   EXPECT_EQ(s.flip_hysteresis, t.flip_hysteresis);
+  EXPECT_EQ(s.flip_drift, t.flip_drift);
   EXPECT_EQ(s.resteer_angle, t.resteer_angle);
   EXPECT_EQ(s.reference_margin, t.reference_margin);
   EXPECT_EQ(s.recovery_time_constant, t.recovery_time_constant);

@@ -194,6 +194,7 @@ const BadCase kCases[] = {
      "(0, pi]"},
     {"margin above 1", "", "", "tracker:\n  reference_margin: 1.5\n", "tracker.reference_margin",
      "(0, 1]"},
+    {"negative flip drift", "", "", "tracker:\n  flip_drift: -0.001\n", "tracker.flip_drift", ">= 0"},
     {"lag share above 1", "", "", "tracker:\n  steer_lag_share: 1.5\n", "tracker.steer_lag_share",
      "[0, 1]"},
     {"negative lag share", "", "", "tracker:\n  steer_lag_share: -0.1\n", "tracker.steer_lag_share",

@@ -93,6 +93,7 @@ TEST(RobotYamlWriter, RandomValidRobotsRoundTrip) {
     t.solver.max_iterations = 1 + static_cast<int>(rng() % 1000);
     t.solver.max_cpu_time = uni(1e-4, 1.0);
     t.flip_hysteresis = uni(0.0, 0.3);
+    t.flip_drift = rng() % 4 == 0 ? kInf : uni(0.0, 0.1);
     t.resteer_angle = uni(1e-3, kPi);
     t.reference_margin = uni(1e-3, 1.0);
     t.recovery_time_constant = uni(0.0, 10.0);

@@ -217,6 +217,38 @@ TEST(ReferenceTrajectory, CrabPastSidewaysIsAFlip) {
               -ref.legs()[1].branch[static_cast<std::size_t>(i)]);
 }
 
+// Crabbing 2 deg past sideways, inside the flip hysteresis (3 deg): the wheels would be held at
+// the range's end and the path drift by sin(2 deg) = 35 mm a metre. The reference flips them once
+// the drift passes flip_drift (3 mm: about 9 cm past the range's end), not at all without it.
+TEST(ReferenceTrajectory, CrabHeldAtTheRangesEndFlipsOnceItsDriftIsSpent) {
+  // Heading 0, the travel direction (every wheel's angle) turning from 85 to 92 deg over the
+  // first 0.3 m, then 92 deg for 1.5 m.
+  std::vector<Pose2> p{{0.0, 0.0, 0.0}};
+  std::vector<double> s_of{0.0};
+  for (int k = 1; k <= 180; ++k) {
+    const double s = 0.01 * k;
+    const double a = degToRad(std::min(92.0, 85.0 + 7.0 * (s - 0.005) / 0.3));
+    p.push_back({p.back().x + 0.01 * std::cos(a), p.back().y + 0.01 * std::sin(a), 0.0});
+    s_of.push_back(s);
+  }
+  const double leaves = 0.3 * 5.0 / 7.0;  // where the travel passes 90 deg
+  TrackerConfig c;
+  ASSERT_LT(degToRad(2.0), c.flip_hysteresis);
+  c.flip_drift = kInf;
+  EXPECT_EQ(ReferenceTrajectory::fromPath(p, c).legs().size(), 1u);
+  for (double budget : {0.0, 0.003, 0.01}) {
+    c.flip_drift = budget;
+    const auto ref = ReferenceTrajectory::fromPath(p, c);
+    ASSERT_EQ(ref.legs().size(), 2u) << budget;
+    const double at = s_of[static_cast<std::size_t>(ref.legs()[1].first_segment)];
+    // Before the flip the wheels lack at most 2 deg: the drift spent is at least the budget.
+    EXPECT_GE(at, leaves + budget / std::sin(degToRad(2.0)) - 0.03) << budget;
+    EXPECT_LE(at, leaves + budget / std::sin(degToRad(1.0)) + 0.03) << budget;
+    for (std::size_t k = 0; k < kWheels; ++k)
+      EXPECT_EQ(ref.legs()[1].branch[k], -ref.legs()[0].branch[k]) << budget << " wheel " << k + 1;
+  }
+}
+
 // A forced flip where a second wheel of the same side is only within the hysteresis past the
 // range's end: kept on its branch, its angle was clamped at the end, and the leg started at
 // angles no ICR gives all four wheels; from rest the tracker then found no feasible step and

@@ -46,6 +46,8 @@ TEST(TrackerConfig, BadFieldsAreNamed) {
       {"solver.radius_min", [](TrackerConfig& c) { c.solver.radius_min = 0.0; }},
       {"solver.radius_max", [](TrackerConfig& c) { c.solver.radius_max = c.solver.radius_min; }},
       {"flip_hysteresis", [](TrackerConfig& c) { c.flip_hysteresis = 1.0; }},
+      {"flip_drift", [](TrackerConfig& c) { c.flip_drift = -1e-3; }},
+      {"flip_drift", [](TrackerConfig& c) { c.flip_drift = NAN; }},
       {"resteer_angle", [](TrackerConfig& c) { c.resteer_angle = 0.0; }},
       {"reference_margin", [](TrackerConfig& c) { c.reference_margin = 1.5; }},
       {"steer_lag_share", [](TrackerConfig& c) { c.steer_lag_share = -0.5; }},

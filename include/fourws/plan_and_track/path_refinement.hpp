@@ -47,7 +47,8 @@ struct RefineResult {
 };
 
 /// The objective refinePath() minimises: the reference's duration plus the range-margin and
-/// steering-travel costs (+inf when the path cannot be timed).
+/// steering-travel costs (+inf when the path cannot be timed). The reference is timed without
+/// config.flip_drift's flips, which the range-margin cost stands for.
 double refineObjective(const std::vector<Pose2>& path, const tracking::TrackerConfig& config,
                        const RefineOptions& options, double* duration = nullptr);
 

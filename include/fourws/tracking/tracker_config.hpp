@@ -90,6 +90,12 @@ struct TrackerConfig {
   /// the hysteresis) whose other branch is inside it flips too, so that the leg starts at one
   /// ICR's angles.
   double flip_hysteresis = degToRad(3.0);
+  /// A wheel inside the hysteresis but outside the range is held at the range's end, and the
+  /// path drifts by its travel times the sine of the angle it lacks; once that drift, summed
+  /// since the wheel left the range, passes flip_drift the reference flips it as above (m, >=
+  /// 0; +inf: the hysteresis alone). Measured: with the hysteresis alone a planned maze path
+  /// that crabbed at the range's end for 4 m was not tracked (docs/metrics.md).
+  double flip_drift = 0.003;
   /// A junction of the reference whose steering angles jump by more than this stops the robot
   /// to re-steer (rad, in (0, pi]).
   double resteer_angle = degToRad(30.0);
