@@ -12,7 +12,7 @@ namespace {
 
 constexpr double kInfBound = 1e19;  // Ipopt's "no bound"
 constexpr int V = kHorizonVars;  // a step's variables before its slacks
-constexpr int kSlots = 8;
+constexpr int kSlots = 10;
 constexpr int kTerms = 4;  // objective terms per step (see termValue)
 
 using std::cos;
@@ -55,6 +55,25 @@ void addMotion(Slots& s, int k) {
   s.add(at(k, kS));
 }
 
+// With the lag: what step k's wheels' motion a_k is made of (lagMotion), components
+// [first, first + n): step k - 1's chart from step 1 on, else the constants of lag_chart.
+void addLagSource(const HorizonData& d, Slots& s, int k, int first, int n) {
+  if (!d.lag) return;
+  for (int j = first; j < first + n; ++j) {
+    if (k > 0) s.add(at(k - 1, kC + j)); else s.constant(d.lag_chart[j]);
+  }
+}
+
+// Component j of e_k = a_k + m_k (c_k - a_k) (horizon_problem.hpp) from c_k's component and
+// its lag source (addLagSource); c itself without the lag.
+template <class T>
+T lagMotion(const HorizonData& d, int k, int j, const T& c, const T* src) {
+  if (!d.lag) return c;
+  const auto kk = static_cast<std::size_t>(k);
+  const T a = k == 1 ? (1.0 - d.lag_first_end) * d.lag_chart[j] + d.lag_first_end * src[0] : src[0];
+  return a + d.lag_mean[kk] * (c - a);
+}
+
 void rowSlots(const HorizonData& d, int c, Slots& s) {
   const int k = c / kHorizonRows, m = c % kHorizonRows;
   s.n = 0;
@@ -67,9 +86,11 @@ void rowSlots(const HorizonData& d, int c, Slots& s) {
     if (j < 2) {
       if (k > 0) s.add(at(k - 1, kPose + 2)); else s.constant(d.start.yaw);
       addMotion(s, k);
+      addLagSource(d, s, k, 0, 3);
     } else {
       s.add(at(k, kC + 2));
       s.add(at(k, kS));
+      addLagSource(d, s, k, 2, 1);
     }
     return;
   }
@@ -118,13 +139,16 @@ T rowValue(const HorizonData& d, int c, const T* s) {
     const Eigen::Vector3d& n = d.plane[kk];
     return n.x() * s[0] + n.y() * s[1] + n.z() * s[2];
   }
-  if (m <= 2) {  // X, Y: slots pose_k, pose_{k-1}, Theta_{k-1}, cx, cy, cw, s
-    const T mid = s[2] + s[5] * s[6] * (0.5 * h / d.p);
-    const T vx = s[6] * s[3], vy = s[6] * s[4];
+  if (m <= 2) {  // X, Y: slots pose_k, pose_{k-1}, Theta_{k-1}, cx, cy, cw, s (, lag sources)
+    const T ex = lagMotion(d, k, 0, s[3], s + 7), ey = lagMotion(d, k, 1, s[4], s + 8);
+    const T ew = lagMotion(d, k, 2, s[5], s + 9);
+    const T mid = s[2] + ew * s[6] * (0.5 * h / d.p);
+    const T vx = s[6] * ex, vy = s[6] * ey;
     const T step = m == 1 ? cos(mid) * vx - sin(mid) * vy : sin(mid) * vx + cos(mid) * vy;
     return s[0] - s[1] - h * step;
   }
-  if (m == 3) return s[0] - s[1] - s[2] * s[3] * (h / d.p);  // Theta: slots Th_k, Th_k-1, cw, s
+  if (m == 3)  // Theta: slots Th_k, Th_k-1, cw, s (, lag source)
+    return s[0] - s[1] - lagMotion(d, k, 2, s[2], s + 4) * s[3] * (h / d.p);
   if (m <= 11) {
     const int i = (m - 4) % 4;
     T wx, wy;
@@ -165,6 +189,7 @@ void termSlots(const HorizonData& d, int k, int t, Slots& s) {
     for (int j = 0; j < 3; ++j) s.add(at(k, kPose + j));
   } else if (t == 1) {
     addMotion(s, k);
+    addLagSource(d, s, k, 0, 3);
   } else if (t == 2) {
     addChart(s, k);
     for (int j = 0; j < 3; ++j) {
@@ -192,10 +217,11 @@ T termValue(const HorizonData& d, int k, int t, const T* s) {
     const double f = k + 1 == d.steps ? w.terminal : 1.0;
     return f * (w.cross_track * (ec * ec) + w.along_track * (ea * ea) + w.heading * (eh * eh));
   }
-  if (t == 1) {  // twist error and distance to the reference's direction
-    const T tx = s[3] * s[0] - r.twist.x(), ty = s[3] * s[1] - r.twist.y(),
-            tw = s[3] * s[2] - r.twist.z();
-    const T qx = s[0] - r.chart.x(), qy = s[1] - r.chart.y(), qw = s[2] - r.chart.z();
+  if (t == 1) {  // twist error and distance to the reference's direction (the motion made)
+    const T ex = lagMotion(d, k, 0, s[0], s + 4), ey = lagMotion(d, k, 1, s[1], s + 5),
+            ew = lagMotion(d, k, 2, s[2], s + 6);
+    const T tx = s[3] * ex - r.twist.x(), ty = s[3] * ey - r.twist.y(), tw = s[3] * ew - r.twist.z();
+    const T qx = ex - r.chart.x(), qy = ey - r.chart.y(), qw = ew - r.chart.z();
     return w.twist * (tx * tx + ty * ty + tw * tw) + w.icr * (qx * qx + qy * qy + qw * qw);
   }
   if (t == 2) {
@@ -231,6 +257,7 @@ Jet<L, H> jetOf(const Slots& s, const double* x, F f) {
 template <bool H, class F, class Sink>
 void withJet(const Slots& s, const double* x, F f, Sink sink) {
   if (s.n <= 4) sink(jetOf<4, H>(s, x, f));
+  else if (s.n <= 8) sink(jetOf<8, H>(s, x, f));
   else sink(jetOf<kSlots, H>(s, x, f));
 }
 
@@ -253,6 +280,7 @@ bool isPose(int l) { return l >= kPose && l < kDelta; }
 bool diagonalCoupled(int li, int lj) {
   if (isMotion(li) && isMotion(lj)) return true;
   if (isPose(li) && isPose(lj)) return true;
+  if (li == kPose + 2 && lj < kS) return true;  // the lag: step k + 1's dynamics read c_k
   if (li >= kDelta) return lj == li || (lj < kS);
   return false;
 }
@@ -315,6 +343,7 @@ void HorizonData::resize(int n) {
   h.resize(nn);
   plane.resize(nn);
   target.resize(nn);
+  lag_mean.resize(nn, 1.0);
 }
 
 int HorizonProblem::dependencies(int c, int* vars) const {
@@ -581,9 +610,14 @@ void propagatePoses(const HorizonData& d, double* x) {
   for (int k = 0; k < d.steps; ++k) {
     double* v = x + horizonOffset(k);
     const double h = d.h[static_cast<std::size_t>(k)];
-    const double om = v[kS] * v[kC + 2] / d.p;
+    double e[3];
+    for (int j = 0; j < 3; ++j) {
+      const double src = k > 0 ? x[horizonOffset(k - 1) + kC + j] : d.lag_chart[j];
+      e[j] = lagMotion(d, k, j, v[kC + j], &src);
+    }
+    const double om = v[kS] * e[2] / d.p;
     const double mid = yaw + 0.5 * h * om;
-    const double vx = v[kS] * v[kC], vy = v[kS] * v[kC + 1];
+    const double vx = v[kS] * e[0], vy = v[kS] * e[1];
     px += h * (std::cos(mid) * vx - std::sin(mid) * vy);
     py += h * (std::sin(mid) * vx + std::cos(mid) * vy);
     yaw += h * om;

@@ -45,6 +45,12 @@
 // p * heading; the last step times `terminal`), the twist error (speed), the chart's distance
 // to the reference's direction, its change, and the steering travel
 // steering * sum_i (delta_k - delta_{k-1})^2 / h_k (the integral of the squared rate).
+// Steering lag (lag, as in step_problem.hpp): the dynamics rows, the twist error and the
+// distance to the reference's direction use the motion the lagging wheels make,
+// e_k = a_k + m_k (c_k - a_k), with a_0 = lag_chart, a_1 = a_0 + g_0 (c_0 - a_0) and a_k =
+// c_{k-1} from step 2 on (the lag done within a step of horizon_dt: exp(-horizon_dt / tau),
+// 2 % at 0.1 s and the paper robot's modelled 0.025 s, is left out), so that every row still
+// reads at most two consecutive steps; the steering rows stay on the commands.
 
 #include <vector>
 
@@ -97,6 +103,12 @@ struct HorizonData {
   double norm_eps = 1e-3;
   /// Objective per unit of a soft row's excess relative to its bound (exact L1 penalty).
   double slack_weight = kSlackWeight;
+  /// Steering lag (header comment): the motion the wheels make at the start (on step 0's
+  /// plane), the lag's share of step 0 done by its end, and each step's mean share.
+  bool lag = false;
+  Eigen::Vector3d lag_chart{1.0, 0.0, 0.0};
+  double lag_first_end = 1.0;
+  std::vector<double> lag_mean;
   mutable std::vector<double> scratch;  ///< maxViolation's buffers (no allocation per step)
   /// Sizes the step vectors for `n` steps (keeps their capacity).
   void resize(int n);

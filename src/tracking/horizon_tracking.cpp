@@ -126,6 +126,15 @@ void OptimizingTracker::setUpHorizon(const TrackerInput& in) {
   d.weights.twist = config_.weights.twist * kShortSteps / n;
   d.speed_bound = 4.0 * lim.v_max;
   d.pose_bound = kNoBound;
+  const double lag_tau = modelledLag();
+  d.lag = lag_tau > 0.0;
+  if (d.lag) {
+    d.lag_first_end = -std::expm1(-d.h[0] / lag_tau);
+    for (int k = 0; k < n; ++k) {
+      const double h = d.h[static_cast<std::size_t>(k)];
+      d.lag_mean[static_cast<std::size_t>(k)] = 1.0 - lag_tau * -std::expm1(-h / lag_tau) / h;
+    }
+  }
   for (std::size_t i = 0; i < kWheels; ++i) {
     const SteeringArc arc = steeringArc(in, i, 0, config_.dt);
     const double inset = std::min(kArcInset, 0.25 * (arc.hi - arc.lo));
@@ -176,6 +185,14 @@ void OptimizingTracker::warmStartHorizon(double* x) {
       const double a = w.norm() > 1e-6 ? std::atan2(w.y(), w.x()) : held;
       xk[7 + i] = std::clamp(a, lo, hi);
     }
+  }
+  if (d.lag) {  // the wheels' motion onto step 0's plane, as its command
+    const double dn = plane[0].dot(lag_chart_);
+    if (std::abs(dn) > 0.2) d.lag_chart = lag_chart_ / dn; else d.lag = false;
+  }
+  if (d.lag) {  // the wheels' motion onto step 0's plane, as its command
+    const double dn = plane[0].dot(lag_chart_);
+    if (std::abs(dn) > 0.2) d.lag_chart = lag_chart_ / dn; else d.lag = false;
   }
   detail::propagatePoses(d, x);
 }

@@ -101,7 +101,15 @@ TEST(HorizonProblem, DerivativesMatchFiniteDifferences) {
   const double h = 1e-6;
   for (int trial = 0; trial < 12; ++trial) {
     const int N = 2 + trial % 4;
-    const HorizonData d = randomData(rng, N);
+    HorizonData d = randomData(rng, N);
+    if (trial % 2 == 1) {
+      // The steering lag (its own draws: the other trials' data stay as they were).
+      sim::Random lr(500 + static_cast<std::uint64_t>(trial));
+      d.lag = true;
+      d.lag_chart = Eigen::Vector3d(lr.uniform() - 0.5, lr.uniform() - 0.5, lr.uniform() - 0.5).normalized();
+      d.lag_first_end = 0.2 + 0.7 * lr.uniform();
+      for (auto& m : d.lag_mean) m = 0.1 + 0.8 * lr.uniform();
+    }
     const HorizonProblem p(d);
     const std::vector<double> x = test::randomPoint(rng, p.variables());
     const int n = p.variables(), m = p.constraints();

@@ -110,13 +110,12 @@ struct TrackerConfig {
   /// once (for exact measurements). The default 0.1 s was chosen on the suite with the default
   /// sensors (docs/metrics.md).
   double recovery_time_constant = 0.1;
-  /// In [0, 1]: the short program predicts the motion the wheels make as they lag their
-  /// commands, a first-order lag of steer_lag_share * limits.steer_lag_tau from the commands
-  /// sent, so that it commands ahead of a steering motion instead of letting the pose error
-  /// build (step_problem.hpp); 0: it takes the commanded angles as the wheels'. Less than the
-  /// whole lag: the program sees 0.12 s ahead, not the end of the lag's motion past it, and
-  /// asks too much lead with all of it (docs/metrics.md). The receding horizon does not
-  /// model the lag.
+  /// In [0, 1]: both programs predict the motion the wheels make as they lag their commands,
+  /// a first-order lag of steer_lag_share * limits.steer_lag_tau from the commands sent, so
+  /// that they command ahead of a steering motion instead of letting the pose error build
+  /// (step_problem.hpp, horizon_problem.hpp); 0: they take the commanded angles as the
+  /// wheels'. Less than the whole lag: the short program sees 0.12 s ahead, not the end of the
+  /// lag's motion past it, and asks too much lead with all of it (docs/metrics.md).
   double steer_lag_share = 0.5;
   /// Re-steering is done when every wheel is within this of its target (rad, > 0).
   double align_tolerance = degToRad(1.5);
