@@ -253,8 +253,9 @@ TEST(Trackers, BeatsTheBaselinesOnCrossTrack) {
 // The steering lag in the short program's prediction (steer_lag_share): on paths that keep
 // the wheels turning, the kinematic plant's first-order steering lag (the default actuators,
 // 0.05 s) costs the program that ignores it about twice the cross-track error (measured:
-// 0.43-0.50 mm RMS with the default share 0.5 against 0.72-1.29 mm with 0, both solvers).
-// Where the lag is 0 in the tracker's limits the share changes nothing at all.
+// 0.43-0.50 mm RMS with the default share 0.5 against 0.72-1.29 mm with 0, both solvers; the
+// receding horizon 0.42-0.68 against 0.87-1.36 mm). Where the lag is 0 in the tracker's
+// limits the share changes nothing at all.
 TEST(Trackers, SteeringLagModelHalvesTheErrorWhileTheWheelsTurn) {
   for (const char* name : {"crab_lane_change", "s_curve_heading", "random_0", "random_1"}) {
     const auto poses = suitePath(name);
@@ -271,6 +272,21 @@ TEST(Trackers, SteeringLagModelHalvesTheErrorWhileTheWheelsTurn) {
           << name << " " << toString(kind) << ": " << b.metrics.rms_cross_track << " m with the lag modelled, "
           << a.metrics.rms_cross_track << " m without";
     }
+  }
+  // The receding horizon (Ipopt) carries the same model.
+  for (const char* name : {"s_curve_heading", "random_0", "random_1"}) {
+    const auto poses = suitePath(name);
+    TrackerConfig on = uncappedConfig();
+    on.solver.horizon_steps = 11;
+    TrackerConfig off = on;
+    off.steer_lag_share = 0.0;
+    const TrackingRun a = run(TrackerKind::Ipopt, poses, false, 1, off), b = run(TrackerKind::Ipopt, poses, false, 1, on);
+    EXPECT_TRUE(b.metrics.finished) << name;
+    EXPECT_EQ(b.metrics.fallbacks, 0) << name;
+    EXPECT_EQ(b.metrics.limit_violations, 0) << name;
+    EXPECT_LT(b.metrics.rms_cross_track, 0.7 * a.metrics.rms_cross_track)
+        << name << " (horizon): " << b.metrics.rms_cross_track << " m with the lag modelled, "
+        << a.metrics.rms_cross_track << " m without";
   }
   TrackerConfig no_lag = uncappedConfig();
   no_lag.limits.steer_lag_tau = 0.0;
