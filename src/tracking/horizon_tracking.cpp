@@ -7,6 +7,7 @@
 #include "fourws/tracking/optimizing_tracker.hpp"
 #include "chart.hpp"
 #include "horizon_state.hpp"
+#include "steering_lag.hpp"
 #include "step_solver.hpp"
 
 namespace fourws::tracking {
@@ -129,11 +130,9 @@ void OptimizingTracker::setUpHorizon(const TrackerInput& in) {
   const double lag_tau = modelledLag();
   d.lag = lag_tau > 0.0;
   if (d.lag) {
-    d.lag_first_end = -std::expm1(-d.h[0] / lag_tau);
-    for (int k = 0; k < n; ++k) {
-      const double h = d.h[static_cast<std::size_t>(k)];
-      d.lag_mean[static_cast<std::size_t>(k)] = 1.0 - lag_tau * -std::expm1(-h / lag_tau) / h;
-    }
+    d.lag_first_end = detail::lagShares(d.h[0], lag_tau).end;
+    for (int k = 0; k < n; ++k)
+      d.lag_mean[static_cast<std::size_t>(k)] = detail::lagShares(d.h[static_cast<std::size_t>(k)], lag_tau).mean;
   }
   for (std::size_t i = 0; i < kWheels; ++i) {
     const SteeringArc arc = steeringArc(in, i, 0, config_.dt);
@@ -186,14 +185,7 @@ void OptimizingTracker::warmStartHorizon(double* x) {
       xk[7 + i] = std::clamp(a, lo, hi);
     }
   }
-  if (d.lag) {  // the wheels' motion onto step 0's plane, as its command
-    const double dn = plane[0].dot(lag_chart_);
-    if (std::abs(dn) > 0.2) d.lag_chart = lag_chart_ / dn; else d.lag = false;
-  }
-  if (d.lag) {  // the wheels' motion onto step 0's plane, as its command
-    const double dn = plane[0].dot(lag_chart_);
-    if (std::abs(dn) > 0.2) d.lag_chart = lag_chart_ / dn; else d.lag = false;
-  }
+  d.lag = d.lag && detail::lagOnPlane(plane[0], lag_chart_, d.lag_chart);  // as step 0's command
   detail::propagatePoses(d, x);
 }
 

@@ -9,6 +9,7 @@
 #include "chart.hpp"
 #include "horizon_state.hpp"
 #include "step_problem.hpp"
+#include "steering_lag.hpp"
 #include "step_solver.hpp"
 #include "tracker_common.hpp"
 
@@ -318,10 +319,7 @@ TrackerStatus OptimizingTracker::track(const TrackerInput& in, double tau, Track
   Vars x{};
   setUpProblem(in, d);
   warmStart(d, x.data());
-  if (d.lag) {  // onto step 0's plane, as its command
-    const double dn = d.plane[0].dot(lag_chart_);
-    if (std::abs(dn) > 0.2) d.lag_chart = lag_chart_ / dn; else d.lag = false;
-  }
+  d.lag = d.lag && detail::lagOnPlane(d.plane[0], lag_chart_, d.lag_chart);
   setTargets(in, tau, d);
   setSteeringArcs(in, d);
   const Vars start = x;
@@ -364,9 +362,9 @@ void OptimizingTracker::setUpProblem(const TrackerInput& in, detail::StepProblem
     const double dv = lim.drive_accel_max * d.step_dt[kk] * kMargin;
     d.dv_max[kk] = std::max(0.5 * dv, dv - kDriveSlack);
     if (d.lag) {
-      const double g = -std::expm1(-d.step_dt[kk] / lag_tau);
-      d.lag_end[kk] = g;
-      d.lag_mean[kk] = 1.0 - lag_tau * g / d.step_dt[kk];
+      const detail::LagShares sh = detail::lagShares(d.step_dt[kk], lag_tau);
+      d.lag_end[kk] = sh.end;
+      d.lag_mean[kk] = sh.mean;
     }
   }
 }
@@ -628,13 +626,8 @@ TrackerStatus OptimizingTracker::command(const TrackerInput& in, double* x, Trac
   out.twist = moving ? twist : Twist{};
   finishOutput(in, cmd, out);
   prev_chart_ = c.normalized();
-  if (const double lag_tau = modelledLag(); lag_tau > 0.0) {
-    // The wheels' motion one period on: the lag of the command (unit charts, one hemisphere).
-    const Eigen::Vector3d cmd_dir = prev_chart_.dot(lag_chart_) < 0.0 ? Eigen::Vector3d(-prev_chart_) : prev_chart_;
-    const double g = -std::expm1(-config_.dt / lag_tau);
-    const Eigen::Vector3d a = lag_chart_ + g * (cmd_dir - lag_chart_);
-    if (a.norm() > 1e-9) lag_chart_ = a.normalized();
-  }
+  if (const double lag_tau = modelledLag(); lag_tau > 0.0)  // the wheels' motion one period on
+    lag_chart_ = detail::lagTowards(lag_chart_, prev_chart_, detail::lagShares(config_.dt, lag_tau).end);
   return result;
 }
 

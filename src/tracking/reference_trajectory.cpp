@@ -134,8 +134,9 @@ ReferenceTrajectory ReferenceTrajectory::build(const std::vector<Pose2>& poses,
 
   // Legs: walk the segments keeping each wheel's branch (hysteresis), start a new leg where a
   // wheel would need an angle more than flip_hysteresis outside the steering range a command
-  // may use (or has been held at its end for flip_drift of drift), [lo, hi] = [commandMin(), commandMax()] ([-pi/2, pi/2] for the constrained
-  // algorithm, narrower for a robot with a narrower range), and the other branch is nearer to
+  // may use (or has been held at its end for flip_drift of drift), [lo, hi] = [commandMin(),
+  // commandMax()] ([-pi/2, pi/2] for the constrained algorithm, narrower for a robot with a
+  // narrower range), and the other branch is nearer to
   // the range; or where the angles jump. Where neither branch fits (a range narrower than pi),
   // the angle is clamped into [lo, hi] and the wheel slips.
   const double lo = lim.commandMin(), hi = lim.commandMax();
