@@ -83,6 +83,7 @@ std::string robotConfigToYaml(const RobotConfig& c) {
     << "  reference_margin: " << num(t.reference_margin) << "\n"
     << "  recovery_time_constant: " << num(t.recovery_time_constant) << "\n"
     << "  steer_lag_share: " << num(t.steer_lag_share) << "\n"
+    << "  slip_compensation_time: " << num(t.slip_compensation_time) << "\n"
     << "  align_tolerance: " << num(t.align_tolerance) << "\n"
     << "  finish_position_tolerance: " << num(t.finish_position_tolerance) << "\n"
     << "  finish_heading_tolerance: " << num(t.finish_heading_tolerance) << "\n"

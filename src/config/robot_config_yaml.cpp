@@ -228,6 +228,7 @@ void readTracker(YamlSource& src, Reader& top, RobotConfig& c) {
   t.recovery_time_constant =
       r.number("recovery_time_constant", "", t.recovery_time_constant);
   t.steer_lag_share = r.number("steer_lag_share", "", t.steer_lag_share);
+  t.slip_compensation_time = r.number("slip_compensation_time", "s", t.slip_compensation_time);
   t.align_tolerance = r.angle("align_tolerance", t.align_tolerance);
   t.finish_position_tolerance = r.number("finish_position_tolerance", "m", t.finish_position_tolerance);
   t.finish_heading_tolerance = r.angle("finish_heading_tolerance", t.finish_heading_tolerance);

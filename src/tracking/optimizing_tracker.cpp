@@ -8,6 +8,7 @@
 #include "fourws/tracking/command_limits.hpp"
 #include "chart.hpp"
 #include "horizon_state.hpp"
+#include "slip_compensation.hpp"
 #include "step_problem.hpp"
 #include "steering_lag.hpp"
 #include "step_solver.hpp"
@@ -144,6 +145,7 @@ OptimizingTracker::OptimizingTracker(SolverKind solver, const TrackerConfig& con
                                         : detail::makeNloptStepSolver(config_.solver);
   plan_ = std::make_unique<detail::StepPlan>();
   horizon_ = std::make_unique<detail::HorizonState>(config_.solver.horizon_steps);
+  slip_ = std::make_unique<detail::SlipCompensation>(config_.slip_compensation_time, config_.dt);
 }
 
 OptimizingTracker::~OptimizingTracker() = default;
@@ -162,6 +164,7 @@ void OptimizingTracker::restart() {
   prev_rate_ = {};
   prev_chart_ = {1.0, 0.0, 0.0};
   lag_chart_ = prev_chart_;
+  slip_->reset();
   *plan_ = detail::StepPlan{};
   horizon_->plan_valid = false;
   solver_->forgetWarmStart();
@@ -314,6 +317,7 @@ TrackerStatus OptimizingTracker::track(const TrackerInput& in, double tau, Track
     finishOutput(in, stopCommand(config_, prev_.delta, prev_.V), out);
     return TrackerStatus::Finished;
   }
+  updateSlipCompensation(in, tau);
   if (config_.solver.horizon_steps > 0) return trackHorizon(in, tau, out);
   detail::StepProblemData d;
   Vars x{};
@@ -426,6 +430,7 @@ void OptimizingTracker::setTargets(const TrackerInput& in, double tau, int steps
   const double e_cross = std::cos(chi_now) * ey - std::sin(chi_now) * ex;
   const double e_along = std::cos(chi_now) * ex + std::sin(chi_now) * ey;
   const double e_heading = geom.p() * angleDiff(in.pose.yaw, now.pose.yaw);
+  const double e_slip = e_cross - slip_->offset();  // aims beside the reference in a turn
   double wheel_speed = 0.0;  // the reference's mean wheel speed
   for (int i = 0; i < kWheels; ++i) {
     const Eigen::Vector2d& P = geom.wheel(i);
@@ -456,7 +461,7 @@ void OptimizingTracker::setTargets(const TrackerInput& in, double tau, int steps
     tg.cos_chi = std::cos(chi);
     tg.sin_chi = std::sin(chi);
     const double T = config_.recovery_time_constant;
-    const double left_cross = recoveredError(e_cross, a_lateral, direct_lateral, elapsed, T);
+    const double left_cross = recoveredError(e_slip, a_lateral, direct_lateral, elapsed, T);
     const double left_along = recoveredError(e_along, drive_accel, direct_along, elapsed, T);
     const double left_heading = recoveredError(e_heading, a_lateral, direct_lateral, elapsed, T);
     tg.x = end.pose.x + left_along * tg.cos_chi - left_cross * tg.sin_chi;
@@ -468,6 +473,17 @@ void OptimizingTracker::setTargets(const TrackerInput& in, double tau, int steps
     const double dn = plane[k].dot(rc);
     tg.chart = dn > 0.2 ? Eigen::Vector3d(rc / dn) : plane[k];
   }
+}
+
+// The reference's phi = v^2 omega now and the measured cross-track error feed the cornering
+// slip compensation (slip_compensation.hpp), whose offset setTargets aims beside the reference.
+void OptimizingTracker::updateSlipCompensation(const TrackerInput& in, double tau) {
+  const ReferenceSample now = ref_.sampleWithinLeg(tau, leg_);
+  const double v2 = now.twist.vx * now.twist.vx + now.twist.vy * now.twist.vy;
+  const double phi = now.stationary ? 0.0 : v2 * now.twist.omega;
+  const double chi = travelAngle(now, now.pose.yaw);
+  const double e_cross = std::cos(chi) * (in.pose.y - now.pose.y) - std::sin(chi) * (in.pose.x - now.pose.x);
+  slip_->update(e_cross, phi);
 }
 
 // Each wheel's branch-oriented velocity must lie, at the end of each horizon step, in the

@@ -75,6 +75,8 @@ void TrackerConfig::validate() const {
   detail::requireRange("recovery_time_constant", recovery_time_constant, 0.0, 10.0,
                        "in [0, 10] s");
   detail::requireRange("steer_lag_share", steer_lag_share, 0.0, 1.0, "in [0, 1]");
+  detail::requireRange("slip_compensation_time", slip_compensation_time, 0.0, 100.0,
+                       "in [0, 100] s (0: off)");
   detail::requireFinitePositive("align_tolerance", align_tolerance);
   detail::requireFinitePositive("finish_position_tolerance", finish_position_tolerance);
   detail::requireFinitePositive("finish_heading_tolerance", finish_heading_tolerance);

@@ -67,6 +67,7 @@ inline void expectSameRobot(const RobotConfig& a, const RobotConfig& b) {
   EXPECT_EQ(s.reference_margin, t.reference_margin);
   EXPECT_EQ(s.recovery_time_constant, t.recovery_time_constant);
   EXPECT_EQ(s.steer_lag_share, t.steer_lag_share);
+  EXPECT_EQ(s.slip_compensation_time, t.slip_compensation_time);
   EXPECT_EQ(s.align_tolerance, t.align_tolerance);
   EXPECT_EQ(s.finish_position_tolerance, t.finish_position_tolerance);
   EXPECT_EQ(s.finish_heading_tolerance, t.finish_heading_tolerance);

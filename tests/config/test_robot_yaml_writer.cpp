@@ -98,6 +98,7 @@ TEST(RobotYamlWriter, RandomValidRobotsRoundTrip) {
     t.reference_margin = uni(1e-3, 1.0);
     t.recovery_time_constant = uni(0.0, 10.0);
     t.steer_lag_share = rng() % 4 == 0 ? 0.0 : uni(0.0, 1.0);
+    t.slip_compensation_time = rng() % 4 == 0 ? 0.0 : uni(0.0, 100.0);
     t.align_tolerance = uni(1e-4, 0.5);
     t.finish_position_tolerance = uni(1e-4, 1.0);
     t.finish_heading_tolerance = uni(1e-4, 0.5);

@@ -129,6 +129,45 @@ TEST(ClosedLoopPlants, SlipperyFloorSlidesWhereTheKinematicPlantCannot) {
   EXPECT_GT(mj.metrics.max_cross_track, 5.0 * kin.metrics.max_cross_track);
 }
 
+// Cornering slip (tracker.slip_compensation_time): on MuJoCo the tyres drift outwards in a
+// steady turn, which the program's kinematic model does not see, so without the compensation
+// the robot drives the circle with a steady outward offset. Measured, NLopt and Ipopt alike,
+// mean radius error over the second half without / with the compensation: ideal sensors 0.585
+// / -0.015 mm (RMS cross-track 0.61 / 0.26 mm); default sensors 1.17 / 0.62 mm (RMS 1.28 /
+// 0.94 mm): there it takes away what the tracker measures, and the estimate itself misses
+// part of the drift (the 20 ms old pose is brought forward by odometry, which does not see
+// the slip).
+TEST(ClosedLoopPlants, SlipCompensationTakesTheOffsetOutOfASteadyTurn) {
+  // The circle's centre is (0, 1), its radius 1 m (suite_paths.cpp).
+  auto outward = [](const TrackingRun& r) {
+    double sum = 0.0;
+    int n = 0;
+    for (std::size_t k = r.samples.size() / 2; k < r.samples.size(); ++k, ++n)
+      sum += std::hypot(r.samples[k].pose.x, r.samples[k].pose.y - 1.0) - 1.0;
+    return sum / n;
+  };
+  for (tracking::TrackerKind kind : {tracking::TrackerKind::Nlopt, tracking::TrackerKind::Ipopt}) {
+    for (bool ideal : {true, false}) {
+      RunSetup on;
+      if (ideal) on.sensors = sim::SensorOptions::ideal();
+      ASSERT_GT(on.robot.tuning.slip_compensation_time, 0.0);
+      RunSetup off = on;
+      off.robot.tuning.slip_compensation_time = 0.0;
+      const TrackingRun a = runOn(config::PlantKind::Mujoco, "circle_1m", off, kind);
+      const TrackingRun b = runOn(config::PlantKind::Mujoco, "circle_1m", on, kind);
+      const std::string name = std::string(tracking::toString(kind)) + (ideal ? ", ideal sensors" : "");
+      EXPECT_TRUE(b.metrics.finished) << name;
+      EXPECT_EQ(b.metrics.fallbacks, 0) << name;
+      EXPECT_EQ(b.metrics.limit_violations, 0) << name;
+      EXPECT_GT(outward(a), 0.4e-3) << name;
+      EXPECT_LT(std::abs(outward(b)), (ideal ? 0.1 : 0.7) * outward(a)) << name;
+      EXPECT_LT(b.metrics.rms_cross_track, 0.85 * a.metrics.rms_cross_track)
+          << name << ": " << b.metrics.rms_cross_track << " m with the compensation, "
+          << a.metrics.rms_cross_track << " m without";
+    }
+  }
+}
+
 TEST(ClosedLoopPlants, BadSensorOptionsNameTheField) {
   RunSetup s;
   s.sensors.pose_noise_yaw = -1.0;

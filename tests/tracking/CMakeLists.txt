@@ -10,6 +10,7 @@ add_executable(fourws_tracking_tests
   test_tracker_api.cpp
   test_pose_estimator.cpp
   test_fault_monitor.cpp
+  test_slip_compensation.cpp
 )
 target_include_directories(fourws_tracking_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/tracking
   ${PROJECT_SOURCE_DIR}/tests)

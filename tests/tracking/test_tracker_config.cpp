@@ -52,6 +52,8 @@ TEST(TrackerConfig, BadFieldsAreNamed) {
       {"reference_margin", [](TrackerConfig& c) { c.reference_margin = 1.5; }},
       {"steer_lag_share", [](TrackerConfig& c) { c.steer_lag_share = -0.5; }},
       {"steer_lag_share", [](TrackerConfig& c) { c.steer_lag_share = NAN; }},
+      {"slip_compensation_time", [](TrackerConfig& c) { c.slip_compensation_time = -1.0; }},
+      {"slip_compensation_time", [](TrackerConfig& c) { c.slip_compensation_time = INFINITY; }},
       {"align_tolerance", [](TrackerConfig& c) { c.align_tolerance = 0.0; }},
   };
   for (const Case& k : cases) {

@@ -57,6 +57,7 @@ struct StepProblemData;
 struct StepTarget;
 struct StepPlan;
 struct HorizonState;
+class SlipCompensation;
 }
 
 class OptimizingTracker final : public Tracker {
@@ -89,6 +90,7 @@ class OptimizingTracker final : public Tracker {
   /// Wheel i's steering arc at the end of horizon step k, `elapsed` s from now.
   SteeringArc steeringArc(const TrackerInput& in, std::size_t i, int k, double elapsed) const;
   double modelledLag() const;
+  void updateSlipCompensation(const TrackerInput& in, double tau);
   /// Solves from x (equal to `start`, which the retry starts from again).
   bool solve(const detail::StepProblemData& d, const double* start, double* x, TrackerOutput& out);
   bool solveOnce(const detail::StepProblemData& d, double* x, int& iterations, bool& out_of_time);
@@ -109,6 +111,7 @@ class OptimizingTracker final : public Tracker {
   std::unique_ptr<detail::StepSolver> solver_;
   std::unique_ptr<detail::StepPlan> plan_;  ///< the last solution (the next warm start)
   std::unique_ptr<detail::HorizonState> horizon_;  ///< the receding horizon's program and plan
+  std::unique_ptr<detail::SlipCompensation> slip_;  ///< cornering slip (slip_compensation_time)
   bool initialized_ = false;
   TrackerMode mode_ = TrackerMode::Resteering;
   int leg_ = 0;
