@@ -119,10 +119,11 @@ struct TrackerConfig {
   double steer_lag_share = 0.5;
   /// s, >= 0 (0: off): cornering slip compensation. In a turn the tyres drift outwards, which
   /// the kinematic program does not model, and the recovery leaves a steady cross-track
-  /// offset. Both programs aim beside the reference by k v^2 omega, with the gain k learned
-  /// online from the measured cross-track error in steady turns, about as fast as an
-  /// integrator with this time constant (src/tracking/slip_compensation.hpp; chosen on the
-  /// suite, docs/metrics.md "Cornering slip").
+  /// offset. Both programs aim beside the reference by k times the 0.3 s mean of the
+  /// reference's v^2 omega, with the gain k learned online from the measured cross-track
+  /// error in steady turns, about as fast as an integrator with this time constant
+  /// (src/tracking/slip_compensation.hpp; chosen on the suite, docs/metrics.md "Cornering
+  /// slip").
   double slip_compensation_time = 1.0;
   /// Re-steering is done when every wheel is within this of its target (rad, > 0).
   double align_tolerance = degToRad(1.5);
