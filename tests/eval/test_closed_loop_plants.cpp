@@ -131,7 +131,8 @@ TEST(ClosedLoopPlants, SlipperyFloorSlidesWhereTheKinematicPlantCannot) {
 
 // Cornering slip (tracker.slip_compensation_time): on MuJoCo the tyres drift outwards in a
 // steady turn, which the program's kinematic model does not see, so without the compensation
-// the robot drives the circle with a steady outward offset. Measured, NLopt and Ipopt alike,
+// the robot drives the circle with a steady outward offset (both programs). Measured, NLopt
+// and Ipopt alike (the short program),
 // mean radius error over the second half without / with the compensation: ideal sensors 0.585
 // / -0.015 mm (RMS cross-track 0.61 / 0.26 mm); default sensors 1.17 / 0.62 mm (RMS 1.28 /
 // 0.94 mm): there it takes away what the tracker measures, and the estimate itself misses
@@ -146,16 +147,25 @@ TEST(ClosedLoopPlants, SlipCompensationTakesTheOffsetOutOfASteadyTurn) {
       sum += std::hypot(r.samples[k].pose.x, r.samples[k].pose.y - 1.0) - 1.0;
     return sum / n;
   };
-  for (tracking::TrackerKind kind : {tracking::TrackerKind::Nlopt, tracking::TrackerKind::Ipopt}) {
+  struct Program {
+    tracking::TrackerKind kind;
+    int horizon_steps;  // 0: the short program
+  };
+  for (const Program prog : {Program{tracking::TrackerKind::Nlopt, 0},
+                             Program{tracking::TrackerKind::Ipopt, 0},
+                             Program{tracking::TrackerKind::Ipopt, 11}}) {
+    const tracking::TrackerKind kind = prog.kind;
     for (bool ideal : {true, false}) {
       RunSetup on;
+      on.robot.tuning.solver.horizon_steps = prog.horizon_steps;
       if (ideal) on.sensors = sim::SensorOptions::ideal();
       ASSERT_GT(on.robot.tuning.slip_compensation_time, 0.0);
       RunSetup off = on;
       off.robot.tuning.slip_compensation_time = 0.0;
       const TrackingRun a = runOn(config::PlantKind::Mujoco, "circle_1m", off, kind);
       const TrackingRun b = runOn(config::PlantKind::Mujoco, "circle_1m", on, kind);
-      const std::string name = std::string(tracking::toString(kind)) + (ideal ? ", ideal sensors" : "");
+      const std::string name = std::string(tracking::toString(kind)) + " h" +
+                               std::to_string(prog.horizon_steps) + (ideal ? ", ideal sensors" : "");
       EXPECT_TRUE(b.metrics.finished) << name;
       EXPECT_EQ(b.metrics.fallbacks, 0) << name;
       EXPECT_EQ(b.metrics.limit_violations, 0) << name;
