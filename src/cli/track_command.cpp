@@ -102,6 +102,7 @@ nlohmann::json metricsJson(const eval::RunMetrics& m) {
           {"solve_max", m.solve_max},
           {"step_max", m.step_max},
           {"fallbacks", m.fallbacks},
+          {"cold_restarts", m.cold_restarts},
           {"mean_iterations", m.mean_iterations},
           {"max_iterations", m.max_iterations},
           {"resteers", m.resteers},

@@ -196,6 +196,7 @@ RunMetrics computeMetrics(const std::vector<RunSample>& samples, const RunOutcom
   m.finish_heading_error = o.finish_heading_error;
   m.final_position_error = o.final_position_error;
   m.fallbacks = stats.fallbacks_shifted + stats.fallbacks_geometric;
+  m.cold_restarts = stats.cold_restarts;
   m.resteers = stats.resteers;
   if (samples.empty()) return m;
   const std::size_t completion = std::min(o.completion_index, samples.size() - 1);

@@ -326,10 +326,34 @@ TrackerStatus OptimizingTracker::track(const TrackerInput& in, double tau, Track
   d.lag = d.lag && detail::lagOnPlane(d.plane[0], lag_chart_, d.lag_chart);
   setTargets(in, tau, d);
   setSteeringArcs(in, d);
-  const Vars start = x;
-  const TrackerStatus result = solve(d, start.data(), x.data(), out)
-                                   ? TrackerStatus::Working
-                                   : fallBack(d, start.data(), x.data());
+  Vars start = x;
+  bool out_of_time = false;
+  bool ok = solve(d, start.data(), x.data(), out, out_of_time);
+  // The warm start failed within the budget (Ipopt at its iteration limit, far from the last
+  // plan's point): once more from a cold start (the previous command's ICR at rest, its
+  // planes and targets), as the first step of a leg starts. Measured: the default plan of
+  // yard_cross seed 1 fell back at 29.16 s after 40 iterations; from the cold start the step
+  // converges in 14 (docs/metrics.md, "Cold restarts"). At worst the step takes two budgets.
+  if (!ok && plan_->valid && !out_of_time) {
+    detail::StepProblemData cold;
+    Vars y{};
+    setUpProblem(in, cold);
+    plan_->valid = false;
+    warmStart(cold, y.data());
+    plan_->valid = true;
+    cold.lag = cold.lag && detail::lagOnPlane(cold.plane[0], lag_chart_, cold.lag_chart);
+    setTargets(in, tau, cold);
+    setSteeringArcs(in, cold);
+    const Vars cold_start = y;
+    const int first = out.iterations;
+    if (solve(cold, cold_start.data(), y.data(), out, out_of_time)) {
+      x = y;
+      ok = true;
+      ++stats_.cold_restarts;
+    }
+    out.iterations += first;
+  }
+  const TrackerStatus result = ok ? TrackerStatus::Working : fallBack(d, start.data(), x.data());
   const TrackerStatus r = command(in, x.data(), result, out);
   std::copy(x.begin(), x.end(), plan_->x.begin());
   plan_->valid = true;
@@ -543,9 +567,9 @@ SteeringArc OptimizingTracker::steeringArc(const TrackerInput& in, std::size_t i
 }
 
 bool OptimizingTracker::solve(const detail::StepProblemData& d, const double* start, double* x,
-                              TrackerOutput& out) {
+                              TrackerOutput& out, bool& out_of_time) {
   out.solver_ran = true;
-  bool out_of_time = false;
+  out_of_time = false;
   bool ok = solveOnce(d, x, out.iterations, out_of_time);
   // The hard program failed (NLopt): the soft one from the same start, unless the budget is
   // spent. SLSQP can report convergence at a point that violates rows of the soft program (an

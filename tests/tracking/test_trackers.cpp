@@ -391,3 +391,21 @@ TEST(Trackers, CompletionRatioIsAgainstTheFullLimitBound) {
   EXPECT_GT(m.solver_steps, 0);
   EXPECT_LE(m.solver_steps, static_cast<long>(r.samples.size()));
 }
+
+// A warm-started program that fails within its budget is solved once more from a cold start
+// (the previous command's ICR at rest) before the tracker falls back. With a budget of 16
+// NLopt evaluations (max_iterations 4) the warm start fails now and then on random_1; the cold
+// starts converge there (measured: 8 of them), so the run has no fallback at all, finishes,
+// and every command meets the limits. With the default budget none is needed.
+TEST(Trackers, ColdRestartRescuesAFailedWarmStart) {
+  TrackerConfig c = uncappedConfig();
+  c.solver.max_iterations = 4;
+  const TrackingRun r = run(TrackerKind::Nlopt, suitePath("random_1"), false, 1, c);
+  EXPECT_GE(r.metrics.cold_restarts, 1);
+  EXPECT_EQ(r.metrics.fallbacks, 0);
+  EXPECT_EQ(r.metrics.limit_violations, 0);
+  EXPECT_TRUE(r.metrics.finished);
+  const TrackingRun d = run(TrackerKind::Nlopt, suitePath("random_1"), false, 1);
+  EXPECT_EQ(d.metrics.cold_restarts, 0);
+  EXPECT_EQ(d.metrics.fallbacks, 0);
+}

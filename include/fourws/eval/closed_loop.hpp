@@ -119,6 +119,7 @@ struct RunMetrics {
   double solve_p50 = 0.0, solve_p99 = 0.0, solve_max = 0.0;
   double step_max = 0.0;
   long fallbacks = 0;
+  long cold_restarts = 0;  ///< TrackerStats::cold_restarts
   /// Solver iterations per solver step (0 for the baselines).
   double mean_iterations = 0.0;
   long max_iterations = 0;

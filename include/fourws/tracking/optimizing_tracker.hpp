@@ -91,8 +91,10 @@ class OptimizingTracker final : public Tracker {
   SteeringArc steeringArc(const TrackerInput& in, std::size_t i, int k, double elapsed) const;
   double modelledLag() const;
   void updateSlipCompensation(const TrackerInput& in, double tau);
-  /// Solves from x (equal to `start`, which the retry starts from again).
-  bool solve(const detail::StepProblemData& d, const double* start, double* x, TrackerOutput& out);
+  /// Solves from x (equal to `start`, which the retry starts from again); out_of_time: the
+  /// budget was spent.
+  bool solve(const detail::StepProblemData& d, const double* start, double* x, TrackerOutput& out,
+             bool& out_of_time);
   bool solveOnce(const detail::StepProblemData& d, double* x, int& iterations, bool& out_of_time);
   TrackerStatus fallBack(const detail::StepProblemData& d, const double* start, double* x);
   void geometricFallback(const PerWheel<double>& branch, double* x);

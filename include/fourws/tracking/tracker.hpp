@@ -101,6 +101,9 @@ struct TrackerStats {
   long steps = 0;
   long fallbacks_shifted = 0;
   long fallbacks_geometric = 0;
+  /// Steps whose warm-started program failed within the budget and converged from a cold
+  /// start (the optimizing tracker's short program; not fallbacks).
+  long cold_restarts = 0;
   long resteers = 0;  ///< re-steering stops (flips and angle jumps), including the start
 };
 
