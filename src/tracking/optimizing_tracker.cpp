@@ -70,6 +70,12 @@ double travelAngle(const ReferenceSample& s, double yaw) {
   return yaw;
 }
 
+// The pose's cross-track error from a reference sample (m, left of its travel direction
+// positive) and the travel angle it is measured across.
+double crossTrack(const ReferenceSample& now, const Pose2& pose, double chi) {
+  return std::cos(chi) * (pose.y - now.pose.y) - std::sin(chi) * (pose.x - now.pose.x);
+}
+
 // What is left after time t of an error e0 whose part beyond `direct` is removed along the
 // switching curve of a double integrator with deceleration `a` (the speed sqrt(2 a |e|) from
 // which it can still stop at zero) and whose first `direct` at once:
@@ -321,11 +327,7 @@ TrackerStatus OptimizingTracker::track(const TrackerInput& in, double tau, Track
   if (config_.solver.horizon_steps > 0) return trackHorizon(in, tau, out);
   detail::StepProblemData d;
   Vars x{};
-  setUpProblem(in, d);
-  warmStart(d, x.data());
-  d.lag = d.lag && detail::lagOnPlane(d.plane[0], lag_chart_, d.lag_chart);
-  setTargets(in, tau, d);
-  setSteeringArcs(in, d);
+  prepareProblem(in, tau, plan_->valid, d, x.data());
   Vars start = x;
   bool out_of_time = false;
   bool ok = solve(d, start.data(), x.data(), out, out_of_time);
@@ -333,17 +335,12 @@ TrackerStatus OptimizingTracker::track(const TrackerInput& in, double tau, Track
   // plan's point): once more from a cold start (the previous command's ICR at rest, its
   // planes and targets), as the first step of a leg starts. Measured: the default plan of
   // yard_cross seed 1 fell back at 29.16 s after 40 iterations; from the cold start the step
-  // converges in 14 (docs/metrics.md, "Cold restarts"). At worst the step takes two budgets.
+  // converges in 14 (docs/metrics.md, "Cold restarts"). At worst the step takes twice the
+  // solves it would (Ipopt: two budgets; NLopt: its hard and soft programs twice).
   if (!ok && plan_->valid && !out_of_time) {
     detail::StepProblemData cold;
     Vars y{};
-    setUpProblem(in, cold);
-    plan_->valid = false;
-    warmStart(cold, y.data());
-    plan_->valid = true;
-    cold.lag = cold.lag && detail::lagOnPlane(cold.plane[0], lag_chart_, cold.lag_chart);
-    setTargets(in, tau, cold);
-    setSteeringArcs(in, cold);
+    prepareProblem(in, tau, false, cold, y.data());
     const Vars cold_start = y;
     const int first = out.iterations;
     if (solve(cold, cold_start.data(), y.data(), out, out_of_time)) {
@@ -358,6 +355,16 @@ TrackerStatus OptimizingTracker::track(const TrackerInput& in, double tau, Track
   std::copy(x.begin(), x.end(), plan_->x.begin());
   plan_->valid = true;
   return r;
+}
+
+// The short program of this step, from the last plan (from_plan) or cold, and its start x.
+void OptimizingTracker::prepareProblem(const TrackerInput& in, double tau, bool from_plan,
+                                       detail::StepProblemData& d, double* x) const {
+  setUpProblem(in, d);
+  warmStart(d, x, from_plan);
+  d.lag = d.lag && detail::lagOnPlane(d.plane[0], lag_chart_, d.lag_chart);
+  setTargets(in, tau, d);
+  setSteeringArcs(in, d);
 }
 
 // What the program knows besides the targets: geometry, limits (with kMargin), the previous
@@ -399,13 +406,13 @@ void OptimizingTracker::setUpProblem(const TrackerInput& in, detail::StepProblem
 
 // Start point: the previous plan shifted by one step, or the previous chart at rest; each
 // step's chart plane is tangent at its start direction.
-void OptimizingTracker::warmStart(detail::StepProblemData& d, double* x) const {
+void OptimizingTracker::warmStart(detail::StepProblemData& d, double* x, bool from_plan) const {
   const int H = d.horizon;
   for (int k = 0; k < H; ++k) {
     const int src = kVarsPerStep * std::min(k + 1, H - 1);
     Eigen::Vector3d c = prev_chart_;
     double s = 0.0;
-    if (plan_->valid) {
+    if (from_plan) {
       const auto& p = plan_->x;
       c = {p[static_cast<std::size_t>(src)], p[static_cast<std::size_t>(src + 1)],
            p[static_cast<std::size_t>(src + 2)]};
@@ -451,7 +458,7 @@ void OptimizingTracker::setTargets(const TrackerInput& in, double tau, int steps
   const ReferenceSample now = ref_.sampleWithinLeg(tau, leg_);
   const double chi_now = travelAngle(now, now.pose.yaw);
   const double ex = in.pose.x - now.pose.x, ey = in.pose.y - now.pose.y;
-  const double e_cross = std::cos(chi_now) * ey - std::sin(chi_now) * ex;
+  const double e_cross = crossTrack(now, in.pose, chi_now);
   const double e_along = std::cos(chi_now) * ex + std::sin(chi_now) * ey;
   const double e_heading = geom.p() * angleDiff(in.pose.yaw, now.pose.yaw);
   const double e_slip = e_cross - slip_->offset();  // aims beside the reference in a turn
@@ -505,9 +512,7 @@ void OptimizingTracker::updateSlipCompensation(const TrackerInput& in, double ta
   const ReferenceSample now = ref_.sampleWithinLeg(tau, leg_);
   const double v2 = now.twist.vx * now.twist.vx + now.twist.vy * now.twist.vy;
   const double phi = now.stationary ? 0.0 : v2 * now.twist.omega;
-  const double chi = travelAngle(now, now.pose.yaw);
-  const double e_cross = std::cos(chi) * (in.pose.y - now.pose.y) - std::sin(chi) * (in.pose.x - now.pose.x);
-  slip_->update(e_cross, phi);
+  slip_->update(crossTrack(now, in.pose, travelAngle(now, now.pose.yaw)), phi);
 }
 
 // Each wheel's branch-oriented velocity must lie, at the end of each horizon step, in the

@@ -80,9 +80,11 @@ class OptimizingTracker final : public Tracker {
   bool drivesOnInto(const ReferenceLeg& leg) const;
   TrackerStatus resteer(const TrackerInput& in, double tau, TrackerOutput& out);
   TrackerStatus track(const TrackerInput& in, double tau, TrackerOutput& out);
-  // The steps of track(), in order.
+  // The steps of track(), in order (prepareProblem runs the first four).
+  void prepareProblem(const TrackerInput& in, double tau, bool from_plan,
+                      detail::StepProblemData& d, double* x) const;
   void setUpProblem(const TrackerInput& in, detail::StepProblemData& d) const;
-  void warmStart(detail::StepProblemData& d, double* x) const;
+  void warmStart(detail::StepProblemData& d, double* x, bool from_plan) const;
   void setTargets(const TrackerInput& in, double tau, detail::StepProblemData& d) const;
   void setTargets(const TrackerInput& in, double tau, int steps, const double* step_dt,
                   const Eigen::Vector3d* plane, detail::StepTarget* target) const;
