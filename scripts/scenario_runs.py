@@ -8,6 +8,8 @@ maze_corners also 3-6) and tracks each plan with `fourws track` once per robot f
 One line per plan: scenario_seed, then per robot arrival time, RMS / max cross-track (mm),
 fallbacks, audit violations, re-steering stops and whether the run finished. The plans and run
 folders stay in OUT_DIR. The plan takes its whole budget, so plans differ between machines.
+FOURWS_BIN=PATH runs that fourws binary instead of this checkout's build/src/cli/fourws (two
+builds compared in one session).
 """
 import json
 import os
@@ -17,7 +19,7 @@ import sys
 import yaml
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-FOURWS = os.path.join(ROOT, "build", "src", "cli", "fourws")
+FOURWS = os.environ.get("FOURWS_BIN") or os.path.join(ROOT, "build", "src", "cli", "fourws")
 SHARED = os.path.join(os.path.dirname(ROOT), "shared", "maps")
 
 

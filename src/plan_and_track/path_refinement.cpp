@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <iterator>
 #include <cmath>
 #include <optional>
 #include <random>
@@ -135,6 +136,106 @@ Section evaluate(const std::vector<Pose2>& path, int from, int to, const trackin
   return out;
 }
 
+// A turn in place at each stop (turnInPlaceAtStops). Wheels parted by a rotation while driving
+// leave the range one side at a time, a stop each (the demo's first corner: a stop there, then
+// a flip 0.3 m on, as the body turns through the aisle); the body turned at a stop, where the
+// robot stands anyway, and held while it drives off lets the wheels change branch in that stop.
+// Each stop gets the best of these turns (by the objective of its section) when it is free
+// and the whole path's objective drops. `late(evaluations)` ends it.
+constexpr double kTurns[] = {-30.0, -20.0, -15.0, -10.0, -5.0, 5.0, 10.0, 15.0, 20.0, 30.0};  // deg
+constexpr int kHolds[] = {4, 8, 16, 32};
+constexpr int kHoldReach = 2 * 32;  // poses after a stop that a turn there changes
+
+// Whether a turn at stops[i] can merge it with a neighbour: the next stop (or the one before)
+// lies within the reach of a hold.
+bool turnMayMerge(const std::vector<int>& stops, std::size_t i) {
+  return (i + 1 < stops.size() && stops[i + 1] - stops[i] <= kHoldReach) ||
+         (i > 0 && stops[i] - stops[i - 1] <= kHoldReach);
+}
+
+// Evaluations the turns may take on a path with these stops.
+int turnEvaluations(const std::vector<int>& stops) {
+  int n = 1;
+  for (std::size_t i = 0; i < stops.size(); ++i)
+    if (turnMayMerge(stops, i)) n += static_cast<int>(std::size(kTurns) * std::size(kHolds)) + 1;
+  return n;
+}
+
+template <class Late>
+void turnAtStops(std::vector<Pose2>& P, const tracking::TrackerConfig& config, const maps::FootprintChecker& checker,
+                 const RefineOptions& o, int keep_end, int& evaluations, int& accepted, const Late& late) {
+  int N = static_cast<int>(P.size()) - 1;
+  std::vector<double> yaw(P.size());
+  yaw[0] = P[0].yaw;
+  for (std::size_t k = 1; k < P.size(); ++k) yaw[k] = yaw[k - 1] + angleDiff(P[k].yaw, P[k - 1].yaw);
+  const double max_rot = o.spacing / checker.footprint().circumscribedRadius();
+  const Section start = evaluate(P, 0, N, config, o);
+  ++evaluations;
+  std::vector<int> stops = start.stops;
+  double whole = start.objective;
+  std::vector<Pose2> best, trial;
+  std::size_t next = 0;  // the stop to try next
+  while (next < stops.size() && !late(evaluations)) {
+    const std::size_t si = next++;
+    const int st = stops[si];
+    if (st < 1 || !turnMayMerge(stops, si)) continue;
+    const int from = si >= 2 ? stops[si - 2] : 0, to = si + 2 < stops.size() ? stops[si + 2] : N;
+    const double before = evaluate(P, from, to, config, o).objective;
+    double best_objective = before - 1e-6;
+    int best_n = 0;
+    for (double turn : kTurns) {
+      const double y1 = yaw[static_cast<std::size_t>(st)] + degToRad(turn);
+      const int n = static_cast<int>(std::ceil(std::abs(degToRad(turn)) / max_rot));
+      for (int w : kHolds) {
+        if (st + 2 * w >= N - keep_end || late(evaluations)) continue;
+        trial.assign(P.begin(), P.begin() + st + 1);
+        for (int q = 1; q <= n; ++q) {
+          const double y = yaw[static_cast<std::size_t>(st)] + (y1 - yaw[static_cast<std::size_t>(st)]) * q / n;
+          trial.push_back({P[static_cast<std::size_t>(st)].x, P[static_cast<std::size_t>(st)].y, wrapToPi(y)});
+        }
+        // Held for w poses, then back to the planned headings over w more.
+        bool fits = true;
+        double prev_y = y1;
+        for (int k = st + 1; k <= N; ++k) {
+          const int q = k - st;
+          const double ramp = q <= w ? 1.0 : (q < 2 * w ? 0.5 * (1.0 + std::cos(kPi * (q - w) / w)) : 0.0);
+          const double y = yaw[static_cast<std::size_t>(k)] + ramp * (y1 - yaw[static_cast<std::size_t>(k)]);
+          const double r = std::abs(y - prev_y), r0 = std::abs(yaw[static_cast<std::size_t>(k)] - yaw[static_cast<std::size_t>(k - 1)]);
+          if (q <= 2 * w + 1) fits = fits && (r <= max_rot + 1e-9 || r <= r0 + 1e-12);
+          prev_y = y;
+          Pose2 pose = P[static_cast<std::size_t>(k)];
+          pose.yaw = wrapToPi(y);
+          trial.push_back(pose);
+        }
+        if (!fits) continue;
+        const std::vector<Pose2> window(trial.begin() + (st - 1), trial.begin() + std::min(N + n, st + n + 2 * w + 1) + 1);
+        if (!planning::posesFree(checker, window, o.step)) continue;
+        const double after = evaluate(trial, from, to + n, config, o).objective;
+        ++evaluations;
+        if (after < best_objective) {
+          best_objective = after;
+          best.swap(trial);
+          best_n = n;
+        }
+      }
+    }
+    if (best_n == 0) continue;
+    // The stops after a section keep the branches it leaves them: judged on the whole path.
+    const Section whole_after = evaluate(best, 0, N + best_n, config, o);
+    ++evaluations;
+    if (!(whole_after.objective < whole - 1e-6)) continue;
+    P.swap(best);
+    N = static_cast<int>(P.size()) - 1;
+    yaw.resize(P.size());
+    for (std::size_t k = 1; k < P.size(); ++k) yaw[k] = yaw[k - 1] + angleDiff(P[k].yaw, P[k - 1].yaw);
+    ++accepted;
+    whole = whole_after.objective;
+    // Go on at the first stop after this one's turn (the stops' poses have moved).
+    stops = whole_after.stops;
+    next = static_cast<std::size_t>(std::upper_bound(stops.begin(), stops.end(), st + best_n) - stops.begin());
+  }
+}
+
 }  // namespace
 
 double refineObjective(const std::vector<Pose2>& path, const tracking::TrackerConfig& tracker_config,
@@ -212,7 +313,17 @@ RefineResult refinePath(const std::vector<Pose2>& path, const tracking::TrackerC
   constexpr double kAmplitudes[] = {2.0, 5.0, 10.0, 20.0, 45.0, 90.0};  // deg
   std::vector<Pose2> trial;
   std::vector<double> trial_yaw;
-  while (out.evaluations < o.max_evaluations && !late() && !o.cancel.stop_requested()) {
+  // The search leaves the turns at the stops what they may take (of the evaluations, and the
+  // same share of the time), at most a tenth.
+  const auto turn_share = [&] {
+    return std::min(0.1, static_cast<double>(turnEvaluations(stops)) / o.max_evaluations);
+  };
+  const auto search_done = [&] {
+    const double share = 1.0 - turn_share();
+    return out.evaluations >= share * o.max_evaluations ||
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > share * o.time_limit;
+  };
+  while (!search_done() && !o.cancel.stop_requested()) {
     int c = uniform(1, N - 1);
     if (!stops.empty() && uniform(0, 1) == 0) {
       c = std::clamp(stops[static_cast<std::size_t>(uniform(0, static_cast<int>(stops.size()) - 1))] + uniform(-8, 8), 1,
@@ -326,8 +437,12 @@ RefineResult refinePath(const std::vector<Pose2>& path, const tracking::TrackerC
     stops.swap(merged);
     findNearEnd();
   }
+  // Last, the turns in place at the stops, on what the search leaves of the budget (run first,
+  // they led the search elsewhere, as often worse as better: maze_corners).
+  turnAtStops(P, config, checker, o, keep_end, out.evaluations, out.accepted,
+              [&](int evaluations) { return evaluations >= o.max_evaluations || late() || o.cancel.stop_requested(); });
   // The sum of the parts' changes is checked on the whole path: never worse than the input.
-  const Section final_eval = evaluate(P, 0, N, config, o);
+  const Section final_eval = evaluate(P, 0, static_cast<int>(P.size()) - 1, config, o);
   ++out.evaluations;
   if (!(final_eval.objective <= out.objective_before)) {
     out.path = path;
@@ -337,6 +452,29 @@ RefineResult refinePath(const std::vector<Pose2>& path, const tracking::TrackerC
   }
   out.objective_after = final_eval.objective;
   out.duration_after = final_eval.duration;
+  return out;
+}
+
+RefineResult turnInPlaceAtStops(const std::vector<Pose2>& path, const tracking::TrackerConfig& tracker_config,
+                                const maps::FootprintChecker& checker, const RefineOptions& o) {
+  const tracking::TrackerConfig config = searchConfig(tracker_config);
+  validate(o);
+  if (path.size() < 2) throw std::invalid_argument("path: needs at least two poses");
+  const auto t0 = std::chrono::steady_clock::now();
+  RefineResult out;
+  out.path = path;
+  out.objective_before = refineObjective(path, config, o, &out.duration_before);
+  out.objective_after = out.objective_before;
+  out.duration_after = out.duration_before;
+  out.evaluations = 1;
+  if (!std::isfinite(out.objective_before)) return out;
+  const int keep_end = std::min(20, (static_cast<int>(path.size()) - 1) / 5);
+  turnAtStops(out.path, config, checker, o, keep_end, out.evaluations, out.accepted, [&](int evaluations) {
+    return evaluations >= o.max_evaluations || o.cancel.stop_requested() ||
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > o.time_limit;
+  });
+  out.objective_after = refineObjective(out.path, config, o, &out.duration_after);
+  ++out.evaluations;
   return out;
 }
 

@@ -117,6 +117,60 @@ TEST(PathRefinement, KeepsTheWheelsOffTheSteeringRangesEnds) {
   EXPECT_LE(p.duration_after, p.duration_before);
 }
 
+// A corner where the body turns clockwise as it drives off: the wheels, parted by the rotation,
+// pass +90 deg one side at a time just after the corner's stop, each side a stop of its own.
+// The refinement turns the body in place at the corner's stop instead and holds it there while
+// the robot drives off, so that every wheel changes branch in that one stop.
+TEST(PathRefinement, TurnsInPlaceAtAStopSoThatTheWheelsFlipThere) {
+  const int n = 200;
+  const maps::OccupancyGrid grid(n, n, 0.05, {0.0, 0.0}, std::vector<std::int8_t>(static_cast<std::size_t>(n * n), 0));
+  const maps::FootprintChecker checker(grid, maps::Footprint::paperRobot().inflated(0.025));
+  std::vector<Pose2> path;
+  for (int k = 0; k <= 40; ++k) path.push_back({2.0 + 0.05 * k, 2.0, degToRad(5.0)});
+  for (int k = 1; k <= 60; ++k)  // north, the yaw from +5 to -20 deg over the first 0.35 m
+    path.push_back({4.0, 2.0 + 0.05 * k, degToRad(5.0 - 25.0 * std::min(1.0, k / 7.0))});
+  const tracking::TrackerConfig cfg;
+  const auto before = tracking::ReferenceTrajectory::fromPath(path, cfg);
+  ASSERT_EQ(before.legs().size(), 3u);  // from the start, from the corner, from the later flip
+  const RefineResult r = turnInPlaceAtStops(path, cfg, checker);
+  EXPECT_EQ(r.accepted, 1);
+  EXPECT_LT(r.objective_after, r.objective_before);
+  EXPECT_NEAR(r.duration_after, tracking::ReferenceTrajectory::fromPath(r.path, cfg).duration(), 1e-9);
+  const auto after = tracking::ReferenceTrajectory::fromPath(r.path, cfg);
+  // Stops between two drives (not next to a turn in place): the corner and the flip before,
+  // none after (the stop before the turn and the one after it are its re-steers).
+  const auto drive_stops = [](const tracking::ReferenceTrajectory& ref) {
+    const auto drives = [&](int j) { return std::hypot(ref.segmentTwist(j).vx, ref.segmentTwist(j).vy) > 1e-9; };
+    int n = 0;
+    for (std::size_t l = 1; l < ref.legs().size(); ++l)
+      n += drives(ref.legs()[l].first_segment) && drives(ref.legs()[l].first_segment - 1);
+    return n;
+  };
+  EXPECT_EQ(drive_stops(before), 2);
+  EXPECT_EQ(drive_stops(after), 0);
+  EXPECT_LT(r.duration_after, r.duration_before - 0.5);
+  int turned_in_place = 0;
+  for (std::size_t k = 1; k < r.path.size(); ++k)
+    turned_in_place += r.path[k].x == r.path[k - 1].x && r.path[k].y == r.path[k - 1].y;
+  EXPECT_GT(turned_in_place, 0);
+  EXPECT_EQ(r.path.back().yaw, path.back().yaw);
+  EXPECT_EQ(r.path.front().yaw, path.front().yaw);
+  EXPECT_TRUE(posesFreeBruteForce(grid, maps::Footprint::paperRobot(), r.path));
+  expectWithinLimits(audit(after, cfg), "turned in place at the corner");
+  for (std::size_t k = 1; k < r.path.size(); ++k) {
+    EXPECT_LE(std::hypot(r.path[k].x - r.path[k - 1].x, r.path[k].y - r.path[k - 1].y), RefineOptions{}.spacing + 1e-9);
+    EXPECT_LE(std::abs(angleDiff(r.path[k].yaw, r.path[k - 1].yaw)),
+              RefineOptions{}.spacing / maps::Footprint::paperRobot().inflated(0.025).circumscribedRadius() + 1e-9);
+  }
+  // A straight drive has no stop but the start's: nothing to turn, the path as given.
+  std::vector<Pose2> line;
+  for (int k = 0; k <= 40; ++k) line.push_back({2.0 + 0.05 * k, 2.0, 0.0});
+  const RefineResult same = turnInPlaceAtStops(line, cfg, checker);
+  EXPECT_EQ(same.accepted, 0);
+  ASSERT_EQ(same.path.size(), line.size());
+  EXPECT_EQ(same.objective_after, same.objective_before);
+}
+
 TEST(PathRefinement, RejectsBadOptionsNamingThem) {
   const int n = 40;
   const maps::OccupancyGrid grid(n, n, 0.05, {0.0, 0.0}, std::vector<std::int8_t>(static_cast<std::size_t>(n * n), 0));

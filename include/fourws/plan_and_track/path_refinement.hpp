@@ -59,10 +59,23 @@ double refineObjective(const std::vector<Pose2>& path, const tracking::TrackerCo
 /// shifted. A move is kept when every pose and motion of the changed window is free for
 /// `checker` (posesFree at options.step) and the objective of the path between the second
 /// stops before and after it drops (the parts' times add up at stops); the whole path is
-/// re-timed at the end and the input returned if that is not better. The input path must be
-/// free; the output is then free too.
+/// re-timed at the end and the input returned if that is not better. The search stops at 90 %
+/// of the evaluations and of the time; turnInPlaceAtStops() gets the rest. The input path must
+/// be free; the output is then free too.
 /// @throws std::invalid_argument naming the option and value, or for fewer than two poses.
 RefineResult refinePath(const std::vector<Pose2>& path, const tracking::TrackerConfig& config,
                         const maps::FootprintChecker& checker, const RefineOptions& options = {});
+
+/// refinePath()'s last pass alone. Wheels parted by a rotation while driving pass the range's
+/// end one side at a time, a stop each; a robot that turns in place at a stop, where it stands
+/// anyway, and keeps that heading while it drives off can change every wheel's branch there.
+/// At each stop of the reference in turn: poses inserted that turn the body in place by +-5 to
+/// +-30 deg (at most spacing / r_c each), the heading held for 4 to 32 poses and blended back
+/// to the path's over as many; the best of these is kept when its window is free for `checker`
+/// (posesFree at options.step) and refineObjective() of the whole path drops. Deterministic
+/// (no random moves); options.seed is not used. The last min(20, n / 5) poses stay as given.
+/// @throws std::invalid_argument as refinePath().
+RefineResult turnInPlaceAtStops(const std::vector<Pose2>& path, const tracking::TrackerConfig& config,
+                                const maps::FootprintChecker& checker, const RefineOptions& options = {});
 
 }  // namespace fourws
