@@ -136,15 +136,45 @@ Section evaluate(const std::vector<Pose2>& path, int from, int to, const trackin
   return out;
 }
 
-// A turn in place at each stop (turnInPlaceAtStops). Wheels parted by a rotation while driving
-// leave the range one side at a time, a stop each (the demo's first corner: a stop there, then
-// a flip 0.3 m on, as the body turns through the aisle); the body turned at a stop, where the
-// robot stands anyway, and held while it drives off lets the wheels change branch in that stop.
-// Each stop gets the best of these turns (by the objective of its section) when it is free
-// and the whole path's objective drops. `late(evaluations)` ends it.
+// Runs of steps [first, last] of `P` with some wheel within options.range_margin of the
+// range's ends (each wheel's direction folded into [-pi/2, pi/2], the constrained algorithm's
+// angle); none when the margin costs nothing.
+std::vector<std::pair<int, int>> nearEndRuns(const std::vector<Pose2>& P, const tracking::TrackerConfig& config,
+                                             const RefineOptions& o) {
+  std::vector<std::pair<int, int>> runs;
+  if (!(o.range_margin > 0.0) || !(o.margin_weight > 0.0)) return runs;
+  const double lo_m = config.limits.commandMin() + o.range_margin, hi_m = config.limits.commandMax() - o.range_margin;
+  for (std::size_t k = 1; k < P.size(); ++k) {
+    const Pose2& a = P[k - 1];
+    const Pose2& b = P[k];
+    const double c = std::cos(a.yaw), s = std::sin(a.yaw), dx = b.x - a.x, dy = b.y - a.y;
+    const double vx = c * dx + s * dy, vy = -s * dx + c * dy, w = angleDiff(b.yaw, a.yaw);
+    bool near = false;
+    for (int i = 0; i < kWheels && !near; ++i) {
+      const Eigen::Vector2d& q = config.geometry.wheel(i);
+      const double ux = vx - w * q.y(), uy = vy + w * q.x();
+      if (std::hypot(ux, uy) < 1e-9) continue;
+      double d = std::atan2(uy, ux);
+      if (std::cos(d) < 0.0) d = wrapToPi(d + kPi);
+      near = d > hi_m || d < lo_m;
+    }
+    if (!near) continue;
+    const int ki = static_cast<int>(k);
+    if (!runs.empty() && runs.back().second >= ki - 2) runs.back().second = ki;
+    else runs.push_back({ki, ki});
+  }
+  return runs;
+}
+
 constexpr double kTurns[] = {-30.0, -20.0, -15.0, -10.0, -5.0, 5.0, 10.0, 15.0, 20.0, 30.0};  // deg
 constexpr int kHolds[] = {4, 8, 16, 32};
 constexpr int kHoldReach = 2 * 32;  // poses after a stop that a turn there changes
+constexpr double kShifts[] = {-20.0, -15.0, -10.0, -6.0, -4.0, 4.0, 6.0, 10.0, 15.0, 20.0};  // deg
+constexpr int kRamps[] = {4, 8, 16, 32};
+// The passes' evaluations time longer sections than the search's average (measured on
+// maze_corners: about twice); their share of a time-limited refinement is capped.
+constexpr double kPassCost = 2.0;
+constexpr double kPassShareMax = 0.2;
 
 // Whether a turn at stops[i] can merge it with a neighbour: the next stop (or the one before)
 // lies within the reach of a hold.
@@ -161,6 +191,12 @@ int turnEvaluations(const std::vector<int>& stops) {
   return n;
 }
 
+// A turn in place at each stop (turnInPlaceAtStops). Wheels parted by a rotation while driving
+// leave the range one side at a time, a stop each (the demo's first corner: a stop there, then
+// a flip 0.3 m on, as the body turns through the aisle); the body turned at a stop, where the
+// robot stands anyway, and held while it drives off lets the wheels change branch in that stop.
+// Each stop gets the best of these turns (by the objective of its section, with `config`'s
+// reference) when it is free and the whole path's objective drops. `late(evaluations)` ends it.
 template <class Late>
 void turnAtStops(std::vector<Pose2>& P, const tracking::TrackerConfig& config, const maps::FootprintChecker& checker,
                  const RefineOptions& o, int keep_end, int& evaluations, int& accepted, const Late& late) {
@@ -236,6 +272,79 @@ void turnAtStops(std::vector<Pose2>& P, const tracking::TrackerConfig& config, c
   }
 }
 
+// The headings of each run with a wheel near the range's end shifted (refinePath's passes),
+// judged by the reference as the tracker will follow it, drift flips included: the search's
+// objective, without them, charges a crab held at the range's end only its margin cost, and
+// misses the stops its drift flips make (maze_corners seed 5: 3.6 m of crab within 1 deg of
+// sideways, 7 stops). Each run with a stop within a ramp's reach gets the best shift by +-4 to
+// +-20 deg (ramps of 4-32 poses on either side) when it is free and the objective of the whole
+// path drops.
+template <class Late>
+void shiftRuns(std::vector<Pose2>& P, const tracking::TrackerConfig& true_config, const maps::FootprintChecker& checker,
+               const RefineOptions& o, int keep_end, int& evaluations, int& accepted, const Late& late) {
+  const int N = static_cast<int>(P.size()) - 1;
+  std::vector<double> yaw(P.size());
+  yaw[0] = P[0].yaw;
+  for (std::size_t k = 1; k < P.size(); ++k) yaw[k] = yaw[k - 1] + angleDiff(P[k].yaw, P[k - 1].yaw);
+  const double max_rot = o.spacing / checker.footprint().circumscribedRadius();
+  Section whole = evaluate(P, 0, N, true_config, o);
+  ++evaluations;
+  const std::vector<std::pair<int, int>> runs = nearEndRuns(P, true_config, o);
+  std::vector<Pose2> trial, best;
+  for (const auto& run : runs) {
+    if (late(evaluations)) break;
+    const int r0 = run.first - 1, r1 = run.second;  // the run's poses
+    const auto& st = whole.stops;
+    // Only runs with a stop in their reach: the drift flips' stops are what the search missed.
+    const auto in_reach = std::lower_bound(st.begin(), st.end(), r0 - kRamps[std::size(kRamps) - 1]);
+    if (in_reach == st.end() || *in_reach > r1 + kRamps[std::size(kRamps) - 1]) continue;
+    // The section: from the second stop before the run to the second after it.
+    const auto it = std::lower_bound(st.begin(), st.end(), r0);
+    const int from = it - st.begin() >= 2 ? *(it - 2) : 0;
+    const auto jt = std::upper_bound(st.begin(), st.end(), r1);
+    const int to = st.end() - jt >= 2 ? *(jt + 1) : N;
+    double best_objective = evaluate(P, from, to, true_config, o).objective - 1e-6;
+    ++evaluations;
+    bool found = false;
+    for (double amp_deg : kShifts)
+      for (int w : kRamps) {
+        const int a = std::max(0, r0 - w), b = std::min(N, r1 + w);
+        if (b > N - keep_end || a < from || b > to || late(evaluations)) continue;
+        trial = P;
+        const double amp = degToRad(amp_deg);
+        bool fits = true;
+        double prev = yaw[static_cast<std::size_t>(a)];
+        for (int k = std::max(1, a + 1); k <= b; ++k) {  // b < N: the ramp ends at 0 there
+          const auto kk = static_cast<std::size_t>(k);
+          const double out = k < r0 ? static_cast<double>(r0 - k) / w : (k > r1 ? static_cast<double>(k - r1) / w : 0.0);
+          const double y = yaw[kk] + amp * 0.5 * (1.0 + std::cos(kPi * std::min(1.0, out)));
+          const double r = std::abs(y - prev), r_before = std::abs(yaw[kk] - yaw[kk - 1]);
+          fits = fits && (r <= max_rot + 1e-9 || r <= r_before + 1e-12);
+          prev = y;
+          trial[kk].yaw = wrapToPi(y);
+        }
+        if (!fits) continue;
+        const std::vector<Pose2> window(trial.begin() + std::max(0, a - 1), trial.begin() + std::min(N, b + 1) + 1);
+        if (!planning::posesFree(checker, window, o.step)) continue;
+        const double after = evaluate(trial, from, to, true_config, o).objective;
+        ++evaluations;
+        if (after < best_objective) {
+          best_objective = after;
+          best.swap(trial);
+          found = true;
+        }
+      }
+    if (!found) continue;
+    const Section whole_after = evaluate(best, 0, N, true_config, o);
+    ++evaluations;
+    if (!(whole_after.objective < whole.objective - 1e-6)) continue;
+    P.swap(best);
+    for (std::size_t k = 1; k < P.size(); ++k) yaw[k] = yaw[k - 1] + angleDiff(P[k].yaw, P[k - 1].yaw);
+    whole = whole_after;
+    ++accepted;
+  }
+}
+
 }  // namespace
 
 double refineObjective(const std::vector<Pose2>& path, const tracking::TrackerConfig& tracker_config,
@@ -279,32 +388,8 @@ RefineResult refinePath(const std::vector<Pose2>& path, const tracking::TrackerC
   Section whole = evaluate(P, 0, N, config, o);
   std::vector<int> stops = whole.stops;
   std::unordered_map<std::uint64_t, double> before_cache;  // section objectives of the current path
-  // Runs of steps [first, last] with some wheel within the margin of the range's ends (each
-  // wheel's direction folded into [-pi/2, pi/2], the constrained algorithm's angle).
   std::vector<std::pair<int, int>> near_end;
-  const double lo_m = config.limits.commandMin() + o.range_margin, hi_m = config.limits.commandMax() - o.range_margin;
-  const auto findNearEnd = [&] {
-    near_end.clear();
-    if (!(o.range_margin > 0.0) || !(o.margin_weight > 0.0)) return;
-    for (int k = 1; k <= N; ++k) {
-      const Pose2& a = P[static_cast<std::size_t>(k - 1)];
-      const Pose2& b = P[static_cast<std::size_t>(k)];
-      const double c = std::cos(a.yaw), s = std::sin(a.yaw), dx = b.x - a.x, dy = b.y - a.y;
-      const double vx = c * dx + s * dy, vy = -s * dx + c * dy, w = angleDiff(b.yaw, a.yaw);
-      bool near = false;
-      for (int i = 0; i < kWheels && !near; ++i) {
-        const Eigen::Vector2d& q = config.geometry.wheel(i);
-        const double ux = vx - w * q.y(), uy = vy + w * q.x();
-        if (std::hypot(ux, uy) < 1e-9) continue;
-        double d = std::atan2(uy, ux);
-        if (std::cos(d) < 0.0) d = wrapToPi(d + kPi);
-        near = d > hi_m || d < lo_m;
-      }
-      if (!near) continue;
-      if (!near_end.empty() && near_end.back().second >= k - 2) near_end.back().second = k;
-      else near_end.push_back({k, k});
-    }
-  };
+  const auto findNearEnd = [&] { near_end = nearEndRuns(P, config, o); };
   findNearEnd();
   const int keep_end = std::min(20, N / 5);
   std::mt19937 rng(o.seed);
@@ -313,15 +398,17 @@ RefineResult refinePath(const std::vector<Pose2>& path, const tracking::TrackerC
   constexpr double kAmplitudes[] = {2.0, 5.0, 10.0, 20.0, 45.0, 90.0};  // deg
   std::vector<Pose2> trial;
   std::vector<double> trial_yaw;
-  // The search leaves the turns at the stops what they may take (of the evaluations, and the
-  // same share of the time), at most a tenth.
+  // The search leaves the passes after it (the turns at the stops, the shifts of the runs near
+  // the range's ends) the share of the time that their evaluations may take against the
+  // search's (kPassCost, at most kPassShareMax). They are not counted against max_evaluations
+  // (at most 42 per stop and per run).
   const auto turn_share = [&] {
-    return std::min(0.1, static_cast<double>(turnEvaluations(stops)) / o.max_evaluations);
+    const int shifts = static_cast<int>(near_end.size() * (std::size(kShifts) * std::size(kRamps) + 2)) + 1;
+    return std::min(kPassShareMax, kPassCost * (turnEvaluations(stops) + shifts) / o.max_evaluations);
   };
   const auto search_done = [&] {
-    const double share = 1.0 - turn_share();
-    return out.evaluations >= share * o.max_evaluations ||
-           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > share * o.time_limit;
+    return out.evaluations >= o.max_evaluations ||
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > (1.0 - turn_share()) * o.time_limit;
   };
   while (!search_done() && !o.cancel.stop_requested()) {
     int c = uniform(1, N - 1);
@@ -437,27 +524,31 @@ RefineResult refinePath(const std::vector<Pose2>& path, const tracking::TrackerC
     stops.swap(merged);
     findNearEnd();
   }
-  // Last, the turns in place at the stops, on what the search leaves of the budget (run first,
-  // they led the search elsewhere, as often worse as better: maze_corners).
-  turnAtStops(P, config, checker, o, keep_end, out.evaluations, out.accepted,
-              [&](int evaluations) { return evaluations >= o.max_evaluations || late() || o.cancel.stop_requested(); });
   // The sum of the parts' changes is checked on the whole path: never worse than the input.
   const Section final_eval = evaluate(P, 0, static_cast<int>(P.size()) - 1, config, o);
   ++out.evaluations;
-  if (!(final_eval.objective <= out.objective_before)) {
-    out.path = path;
-    out.objective_after = out.objective_before;
-    out.duration_after = out.duration_before;
-    return out;
-  }
-  out.objective_after = final_eval.objective;
-  out.duration_after = final_eval.duration;
+  if (!(final_eval.objective <= out.objective_before)) P = path;
+  // Then two passes on what the search leaves of the budget, judged by the reference as the
+  // tracker follows it (the drift flips included; each change lowers its objective on the
+  // whole path): the runs near the range's ends shifted, then the turns in place at the stops
+  // that remain (run before the search, the turns led it elsewhere, as often worse as better:
+  // maze_corners).
+  const auto passes_late = [&](int) { return late() || o.cancel.stop_requested(); };
+  const int before_passes = out.accepted;
+  shiftRuns(P, tracker_config, checker, o, keep_end, out.evaluations, out.accepted, passes_late);
+  out.shifts = out.accepted - before_passes;
+  turnAtStops(P, tracker_config, checker, o, keep_end, out.evaluations, out.accepted, passes_late);
+  out.objective_after = refineObjective(P, config, o, &out.duration_after);
+  ++out.evaluations;
+  out.changed = P.size() != path.size() || !std::equal(P.begin(), P.end(), path.begin(), [](const Pose2& a, const Pose2& b) {
+                  return a.x == b.x && a.y == b.y && a.yaw == b.yaw;
+                });
   return out;
 }
 
 RefineResult turnInPlaceAtStops(const std::vector<Pose2>& path, const tracking::TrackerConfig& tracker_config,
                                 const maps::FootprintChecker& checker, const RefineOptions& o) {
-  const tracking::TrackerConfig config = searchConfig(tracker_config);
+  const tracking::TrackerConfig config = searchConfig(tracker_config);  // for the objectives reported
   validate(o);
   if (path.size() < 2) throw std::invalid_argument("path: needs at least two poses");
   const auto t0 = std::chrono::steady_clock::now();
@@ -469,12 +560,13 @@ RefineResult turnInPlaceAtStops(const std::vector<Pose2>& path, const tracking::
   out.evaluations = 1;
   if (!std::isfinite(out.objective_before)) return out;
   const int keep_end = std::min(20, (static_cast<int>(path.size()) - 1) / 5);
-  turnAtStops(out.path, config, checker, o, keep_end, out.evaluations, out.accepted, [&](int evaluations) {
+  turnAtStops(out.path, tracker_config, checker, o, keep_end, out.evaluations, out.accepted, [&](int evaluations) {
     return evaluations >= o.max_evaluations || o.cancel.stop_requested() ||
            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > o.time_limit;
   });
   out.objective_after = refineObjective(out.path, config, o, &out.duration_after);
   ++out.evaluations;
+  out.changed = out.accepted > 0;
   return out;
 }
 

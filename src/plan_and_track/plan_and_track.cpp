@@ -88,7 +88,7 @@ planning::PlanResult planForRobot(const planning::PathPlanner& planner, const pl
   const double t_refine = elapsed();
   RefineResult rr = refinePath(r.path, config, planner.planningChecker(), ro);
   r.refine_time = elapsed() - t_refine;
-  if (rr.accepted > 0 && rr.objective_after < rr.objective_before) {
+  if (rr.changed) {
     r.path = std::move(rr.path);
     r.heading = planning::toString(planning::HeadingMode::Auto);
     double length = 0.0;

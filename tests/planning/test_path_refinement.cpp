@@ -171,6 +171,44 @@ TEST(PathRefinement, TurnsInPlaceAtAStopSoThatTheWheelsFlipThere) {
   EXPECT_EQ(same.objective_after, same.objective_before);
 }
 
+// A sideways crab whose heading wobbles by +-3 deg (a 1 m period) for 3 m between two straight
+// drives (maze_corners seed 5 crabbed so for 3.6 m): the wheels pass the range's end by up to
+// 3 deg, one side and then the other, are held there, and the reference stops to flip them each
+// time their drift budget is spent, which the search's objective (without the drift flips)
+// does not see. The last pass shifts the crab's headings off the range's end and the stops go.
+TEST(PathRefinement, ShiftsACrabHeldAtTheRangesEndOffIt) {
+  const int n = 200;
+  const maps::OccupancyGrid grid(n, n, 0.05, {0.0, 0.0}, std::vector<std::int8_t>(static_cast<std::size_t>(n * n), 0));
+  const maps::FootprintChecker checker(grid, maps::Footprint::paperRobot().inflated(0.025));
+  std::vector<Pose2> path{{2.0, 2.0, 0.0}};
+  for (int k = 1; k <= 30; ++k) path.push_back({2.0 + 0.05 * k, 2.0, 0.0});
+  for (int k = 1; k <= 60; ++k) {
+    const double s = 0.05 * k;
+    path.push_back({3.5, 2.0 + s, degToRad(3.0) * std::sin(2.0 * kPi * s / 1.0)});
+  }
+  for (int k = 1; k <= 30; ++k) path.push_back({3.5 + 0.05 * k, 5.0, 0.0});
+  const tracking::TrackerConfig cfg;
+  const auto before = tracking::ReferenceTrajectory::fromPath(path, cfg);
+  ASSERT_GE(before.legs().size(), 10u);
+  RefineOptions o;
+  o.max_evaluations = 1;  // no search: the passes alone
+  const RefineResult r = refinePath(path, cfg, checker, o);
+  EXPECT_GT(r.shifts, 0);
+  EXPECT_TRUE(r.changed);
+  const auto after = tracking::ReferenceTrajectory::fromPath(r.path, cfg);
+  EXPECT_EQ(after.legs().size(), 3u);  // from the start and from the two corners
+  EXPECT_LT(after.duration(), 0.5 * before.duration());
+  ASSERT_EQ(r.path.size(), path.size());
+  EXPECT_EQ(r.path.front().yaw, path.front().yaw);
+  EXPECT_EQ(r.path.back().yaw, path.back().yaw);
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    EXPECT_EQ(r.path[k].x, path[k].x);
+    EXPECT_EQ(r.path[k].y, path[k].y);
+  }
+  EXPECT_TRUE(posesFreeBruteForce(grid, maps::Footprint::paperRobot(), r.path));
+  expectWithinLimits(audit(after, cfg), "crab shifted off the range's end");
+}
+
 TEST(PathRefinement, RejectsBadOptionsNamingThem) {
   const int n = 40;
   const maps::OccupancyGrid grid(n, n, 0.05, {0.0, 0.0}, std::vector<std::int8_t>(static_cast<std::size_t>(n * n), 0));

@@ -41,9 +41,16 @@ struct RefineOptions {
 
 struct RefineResult {
   std::vector<Pose2> path;
-  double objective_before = 0.0, objective_after = 0.0;  ///< duration + margin and travel costs, s
-  double duration_before = 0.0, duration_after = 0.0;    ///< the reference's, s
+  /// refineObjective() (duration + margin and travel costs, s) of the input and of `path`.
+  double objective_before = 0.0, objective_after = 0.0;
+  /// The reference's, s, timed as refineObjective() times it (without the drift flips).
+  double duration_before = 0.0, duration_after = 0.0;
   int evaluations = 0, accepted = 0;
+  /// Of `accepted`, the shifts of runs near the range's ends (refinePath's last pass): each
+  /// lowers the objective of the reference as the tracker follows it (the drift flips
+  /// included), which refineObjective() does not see, so objective_after may rise with them.
+  int shifts = 0;
+  bool changed = false;  ///< `path` is not the input
 };
 
 /// The objective refinePath() minimises: the reference's duration plus the range-margin and
@@ -59,9 +66,15 @@ double refineObjective(const std::vector<Pose2>& path, const tracking::TrackerCo
 /// shifted. A move is kept when every pose and motion of the changed window is free for
 /// `checker` (posesFree at options.step) and the objective of the path between the second
 /// stops before and after it drops (the parts' times add up at stops); the whole path is
-/// re-timed at the end and the input returned if that is not better. The search stops at 90 %
-/// of the evaluations and of the time; turnInPlaceAtStops() gets the rest. The input path must
-/// be free; the output is then free too.
+/// re-timed at the end and the input kept if that is not better. The search leaves the two
+/// passes after it the share of the time their evaluations may take (at most a fifth); they
+/// are not counted against max_evaluations (at most 42 per stop and per run). Both judge a
+/// change by the objective of the reference as the tracker follows it (flip_drift's flips
+/// included, which refineObjective() leaves out) on the whole path: first the headings of each
+/// run with a wheel within range_margin of the range's ends and a stop in reach shifted by +-4
+/// to +-20 deg (ramps of 4-32 poses), the best shift kept when its window is free and it
+/// lowers that objective; then turnInPlaceAtStops(). The input path must be free; the output
+/// is then free too.
 /// @throws std::invalid_argument naming the option and value, or for fewer than two poses.
 RefineResult refinePath(const std::vector<Pose2>& path, const tracking::TrackerConfig& config,
                         const maps::FootprintChecker& checker, const RefineOptions& options = {});
@@ -72,7 +85,8 @@ RefineResult refinePath(const std::vector<Pose2>& path, const tracking::TrackerC
 /// At each stop of the reference in turn: poses inserted that turn the body in place by +-5 to
 /// +-30 deg (at most spacing / r_c each), the heading held for 4 to 32 poses and blended back
 /// to the path's over as many; the best of these is kept when its window is free for `checker`
-/// (posesFree at options.step) and refineObjective() of the whole path drops. Deterministic
+/// (posesFree at options.step) and the objective of the whole path's reference drops, timed
+/// as the tracker follows it (the drift flips included). Deterministic
 /// (no random moves); options.seed is not used. The last min(20, n / 5) poses stay as given.
 /// @throws std::invalid_argument as refinePath().
 RefineResult turnInPlaceAtStops(const std::vector<Pose2>& path, const tracking::TrackerConfig& config,
