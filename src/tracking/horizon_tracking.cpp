@@ -22,7 +22,7 @@ constexpr double kDriveSlack = 1e-5;
 // tolerance (1e-7), so the command's angle (from the chart) may differ from delta_0 by that.
 constexpr double kArcInset = 1e-6;
 constexpr double kNoBound = 1e19;
-constexpr double kShortSteps = 2.0;  // the short program's default steps (TrackerConfig)
+constexpr double kShortSteps = 2.0;  // the short program steps weights.twist was tuned with
 
 // A cold start (no plan: the first step, after a re-steer or a geometric fallback) at the
 // reference's speed along each step's direction, ramped from the previous command's wheel

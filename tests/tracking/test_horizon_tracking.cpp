@@ -76,6 +76,9 @@ INSTANTIATE_TEST_SUITE_P(Tracking, SuitePaths,
 
 TEST(HorizonTracking, ShortProgramStaysReachable) {
   TrackerConfig c = horizonConfig(0);
+  EXPECT_EQ(horizonSteps(c), 3);  // the default short program: 0.02 + 2 x 0.1 s
+  EXPECT_NEAR(horizonSeconds(c), 0.22, 1e-12);
+  c.solver.horizon = 2;  // the 2-step program of before stays reachable
   EXPECT_EQ(horizonSteps(c), 2);
   EXPECT_NEAR(horizonSeconds(c), 0.12, 1e-12);
   c.solver.horizon_steps = 10;

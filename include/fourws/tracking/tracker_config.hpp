@@ -44,8 +44,11 @@ enum class IcrChart {
 /// Settings of the per-step nonlinear program.
 struct SolverSettings {
   /// The short program's steps (1..6, used when horizon_steps is 0): the first lasts one
-  /// control period, the others horizon_step each.
-  int horizon = 2;
+  /// control period, the others horizon_step each. 3 (0.22 s) since 2026-12-24: against 2
+  /// (0.12 s), bench track's sum of RMS cross-track 17.65 -> 15.47 mm (MuJoCo) and 13.62 ->
+  /// 11.10 mm (kinematic), and the default plans' maze max 14-69 -> 7.5-19 mm; worse on the
+  /// curved analytic paths by up to 0.11 mm (docs/metrics.md, "The short program's steps").
+  int horizon = 3;
   double horizon_step = 0.1;   ///< s, > 0
   /// The receding-horizon program (horizon_problem.hpp): 0 = off (the short program above),
   /// else its steps (2..100): one control period, then horizon_dt each.
@@ -114,8 +117,9 @@ struct TrackerConfig {
   /// a first-order lag of steer_lag_share * limits.steer_lag_tau from the commands sent, so
   /// that they command ahead of a steering motion instead of letting the pose error build
   /// (step_problem.hpp, horizon_problem.hpp); 0: they take the commanded angles as the
-  /// wheels'. Less than the whole lag: the short program sees 0.12 s ahead, not the end of the
-  /// lag's motion past it, and asks too much lead with all of it (docs/metrics.md).
+  /// wheels'. Less than the whole lag: the short program saw 0.12 s ahead when this was measured
+  /// (2 steps), not the end of the lag's motion past it, and asked too much lead with all of
+  /// it (docs/metrics.md).
   double steer_lag_share = 0.5;
   /// s, >= 0 (0: off): cornering slip compensation. In a turn the tyres drift outwards, which
   /// the kinematic program does not model, and the recovery leaves a steady cross-track
