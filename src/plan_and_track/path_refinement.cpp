@@ -136,6 +136,15 @@ Section evaluate(const std::vector<Pose2>& path, int from, int to, const trackin
   return out;
 }
 
+// The headings of `P` unwrapped (continuous from P[0].yaw): turns and shifts are added to these.
+std::vector<double> unwrappedYaws(const std::vector<Pose2>& P) {
+  std::vector<double> yaw(P.size());
+  if (P.empty()) return yaw;
+  yaw[0] = P[0].yaw;
+  for (std::size_t k = 1; k < P.size(); ++k) yaw[k] = yaw[k - 1] + angleDiff(P[k].yaw, P[k - 1].yaw);
+  return yaw;
+}
+
 // Runs of steps [first, last] of `P` with some wheel within options.range_margin of the
 // range's ends (each wheel's direction folded into [-pi/2, pi/2], the constrained algorithm's
 // angle); none when the margin costs nothing.
@@ -168,7 +177,7 @@ std::vector<std::pair<int, int>> nearEndRuns(const std::vector<Pose2>& P, const 
 
 constexpr double kTurns[] = {-30.0, -20.0, -15.0, -10.0, -5.0, 5.0, 10.0, 15.0, 20.0, 30.0};  // deg
 constexpr int kHolds[] = {4, 8, 16, 32};
-constexpr int kHoldReach = 2 * 32;  // poses after a stop that a turn there changes
+constexpr int kHoldReach = 2 * kHolds[std::size(kHolds) - 1];  // poses after a stop that a turn there changes
 constexpr double kShifts[] = {-20.0, -15.0, -10.0, -6.0, -4.0, 4.0, 6.0, 10.0, 15.0, 20.0};  // deg
 constexpr int kRamps[] = {4, 8, 16, 32};
 // The passes' evaluations time longer sections than the search's average (measured on
@@ -201,9 +210,7 @@ template <class Late>
 void turnAtStops(std::vector<Pose2>& P, const tracking::TrackerConfig& config, const maps::FootprintChecker& checker,
                  const RefineOptions& o, int keep_end, int& evaluations, int& accepted, const Late& late) {
   int N = static_cast<int>(P.size()) - 1;
-  std::vector<double> yaw(P.size());
-  yaw[0] = P[0].yaw;
-  for (std::size_t k = 1; k < P.size(); ++k) yaw[k] = yaw[k - 1] + angleDiff(P[k].yaw, P[k - 1].yaw);
+  std::vector<double> yaw = unwrappedYaws(P);
   const double max_rot = o.spacing / checker.footprint().circumscribedRadius();
   const Section start = evaluate(P, 0, N, config, o);
   ++evaluations;
@@ -262,8 +269,7 @@ void turnAtStops(std::vector<Pose2>& P, const tracking::TrackerConfig& config, c
     if (!(whole_after.objective < whole - 1e-6)) continue;
     P.swap(best);
     N = static_cast<int>(P.size()) - 1;
-    yaw.resize(P.size());
-    for (std::size_t k = 1; k < P.size(); ++k) yaw[k] = yaw[k - 1] + angleDiff(P[k].yaw, P[k - 1].yaw);
+    yaw = unwrappedYaws(P);
     ++accepted;
     whole = whole_after.objective;
     // Go on at the first stop after this one's turn (the stops' poses have moved).
@@ -283,9 +289,7 @@ template <class Late>
 void shiftRuns(std::vector<Pose2>& P, const tracking::TrackerConfig& true_config, const maps::FootprintChecker& checker,
                const RefineOptions& o, int keep_end, int& evaluations, int& accepted, const Late& late) {
   const int N = static_cast<int>(P.size()) - 1;
-  std::vector<double> yaw(P.size());
-  yaw[0] = P[0].yaw;
-  for (std::size_t k = 1; k < P.size(); ++k) yaw[k] = yaw[k - 1] + angleDiff(P[k].yaw, P[k - 1].yaw);
+  std::vector<double> yaw = unwrappedYaws(P);
   const double max_rot = o.spacing / checker.footprint().circumscribedRadius();
   Section whole = evaluate(P, 0, N, true_config, o);
   ++evaluations;
@@ -339,7 +343,7 @@ void shiftRuns(std::vector<Pose2>& P, const tracking::TrackerConfig& true_config
     ++evaluations;
     if (!(whole_after.objective < whole.objective - 1e-6)) continue;
     P.swap(best);
-    for (std::size_t k = 1; k < P.size(); ++k) yaw[k] = yaw[k - 1] + angleDiff(P[k].yaw, P[k - 1].yaw);
+    yaw = unwrappedYaws(P);
     whole = whole_after;
     ++accepted;
   }
@@ -369,9 +373,7 @@ RefineResult refinePath(const std::vector<Pose2>& path, const tracking::TrackerC
   std::vector<Pose2>& P = out.path;
   const int N = static_cast<int>(P.size()) - 1;
   // Unwrapped yaws: the bumps are added to these.
-  std::vector<double> yaw(P.size());
-  yaw[0] = P[0].yaw;
-  for (std::size_t k = 1; k < P.size(); ++k) yaw[k] = yaw[k - 1] + angleDiff(P[k].yaw, P[k - 1].yaw);
+  std::vector<double> yaw = unwrappedYaws(P);
   out.objective_before = refineObjective(P, config, o, &out.duration_before);
   out.duration_after = out.duration_before;
   out.evaluations = 1;
