@@ -278,6 +278,14 @@ void turnAtStops(std::vector<Pose2>& P, const tracking::TrackerConfig& config, c
   }
 }
 
+// Drops each pose equal to the one before it. A turn inserted at a stop and held over a turn in
+// place that follows it (turnAtStops) makes those poses equal; they add no motion, and a path
+// file may not repeat a line.
+void dropRepeatedPoses(std::vector<Pose2>& P) {
+  const auto same = [](const Pose2& a, const Pose2& b) { return a.x == b.x && a.y == b.y && a.yaw == b.yaw; };
+  P.erase(std::unique(P.begin(), P.end(), same), P.end());
+}
+
 // The headings of each run with a wheel near the range's end shifted (refinePath's passes),
 // judged by the reference as the tracker will follow it, drift flips included: the search's
 // objective, without them, charges a crab held at the range's end only its margin cost, and
@@ -540,6 +548,7 @@ RefineResult refinePath(const std::vector<Pose2>& path, const tracking::TrackerC
   shiftRuns(P, tracker_config, checker, o, keep_end, out.evaluations, out.accepted, passes_late);
   out.shifts = out.accepted - before_passes;
   turnAtStops(P, tracker_config, checker, o, keep_end, out.evaluations, out.accepted, passes_late);
+  dropRepeatedPoses(P);
   out.objective_after = refineObjective(P, config, o, &out.duration_after);
   ++out.evaluations;
   out.changed = P.size() != path.size() || !std::equal(P.begin(), P.end(), path.begin(), [](const Pose2& a, const Pose2& b) {
@@ -566,6 +575,7 @@ RefineResult turnInPlaceAtStops(const std::vector<Pose2>& path, const tracking::
     return evaluations >= o.max_evaluations || o.cancel.stop_requested() ||
            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > o.time_limit;
   });
+  dropRepeatedPoses(out.path);
   out.objective_after = refineObjective(out.path, config, o, &out.duration_after);
   ++out.evaluations;
   out.changed = out.accepted > 0;

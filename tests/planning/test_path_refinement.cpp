@@ -171,6 +171,33 @@ TEST(PathRefinement, TurnsInPlaceAtAStopSoThatTheWheelsFlipThere) {
   EXPECT_EQ(same.objective_after, same.objective_before);
 }
 
+// The same corner with a turn in place of its own (16 deg in 8 poses, as the heading search
+// leaves them): a turn inserted at the corner's stop and held over those poses made them
+// equal to each other (8 repeats here before the fix), and the path file (docs: cli-and-formats.md) refuses a repeated
+// line (maze_corners seed 3, `fourws plan` then `fourws track`). No two consecutive poses of a
+// refined path are equal.
+TEST(PathRefinement, ATurnHeldOverATurnInPlaceRepeatsNoPose) {
+  const int n = 200;
+  const maps::OccupancyGrid grid(n, n, 0.05, {0.0, 0.0}, std::vector<std::int8_t>(static_cast<std::size_t>(n * n), 0));
+  const maps::FootprintChecker checker(grid, maps::Footprint::paperRobot().inflated(0.025));
+  std::vector<Pose2> path;
+  for (int k = 0; k <= 40; ++k) path.push_back({2.0 + 0.05 * k, 2.0, degToRad(5.0)});
+  for (int k = 1; k <= 8; ++k) path.push_back({4.0, 2.0, degToRad(5.0 - 2.0 * k)});  // to -11 deg in place
+  const double y0 = -11.0;
+  for (int k = 1; k <= 60; ++k)
+    path.push_back({4.0, 2.0 + 0.05 * k, degToRad(y0 + (-20.0 - y0) * std::min(1.0, k / 7.0))});
+  const tracking::TrackerConfig cfg;
+  for (const RefineResult& r : {turnInPlaceAtStops(path, cfg, checker), refinePath(path, cfg, checker)}) {
+    EXPECT_GT(r.accepted, 0);
+    for (std::size_t k = 1; k < r.path.size(); ++k) {
+      EXPECT_FALSE(r.path[k].x == r.path[k - 1].x && r.path[k].y == r.path[k - 1].y && r.path[k].yaw == r.path[k - 1].yaw)
+          << "pose " << k << " repeats pose " << k - 1;
+    }
+    EXPECT_TRUE(posesFreeBruteForce(grid, maps::Footprint::paperRobot(), r.path));
+    expectWithinLimits(audit(tracking::ReferenceTrajectory::fromPath(r.path, cfg), cfg), "turn held over a turn in place");
+  }
+}
+
 // A sideways crab whose heading wobbles by +-3 deg (a 1 m period) for 3 m between two straight
 // drives (maze_corners seed 5 crabbed so for 3.6 m): the wheels pass the range's end by up to
 // 3 deg, one side and then the other, are held there, and the reference stops to flip them each
