@@ -5,6 +5,8 @@ add_library(fourws_planning
   ompl_setup.cpp
   path_planner.cpp
   restarting_planner.cpp
+  fixed_heading_path.cpp
+  grid_search.cpp
   turning_radius.cpp
   benchmark_suite.cpp
   corner_smoothing.cpp

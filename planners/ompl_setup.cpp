@@ -1,10 +1,10 @@
 #include "ompl_setup.hpp"
 
+#include "grid_search.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <queue>
-#include <tuple>
 
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/objectives/StateCostIntegralObjective.h>
@@ -138,46 +138,9 @@ std::shared_ptr<const Guide> makeGuide(const maps::FootprintChecker& checker, co
   };
   const long long s = cellOf(start), g = cellOf(goal);
   if (s < 0 || g < 0) return nullptr;
-  // A* over 8-connected relaxed-free cells (no corner cutting), octile heuristic.
-  const int gx = static_cast<int>(g % w), gy = static_cast<int>(g / w);
-  const auto heuristic = [&](std::size_t c) {
-    const double dx = std::abs(static_cast<int>(c % w) - gx), dy = std::abs(static_cast<int>(c / w) - gy);
-    return std::max(dx, dy) + (std::sqrt(2.0) - 1.0) * std::min(dx, dy);
-  };
-  constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
-  std::vector<float> cost(n, std::numeric_limits<float>::infinity());
-  std::vector<std::uint32_t> parent(n, kNone);
-  using Item = std::tuple<double, float, std::uint32_t>;  // (cost + heuristic, cost, cell)
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-  cost[static_cast<std::size_t>(s)] = 0.0f;
-  open.push({heuristic(static_cast<std::size_t>(s)), 0.0f, static_cast<std::uint32_t>(s)});
-  bool found = false;
-  while (!open.empty()) {
-    const auto [f, gu, u] = open.top();
-    open.pop();
-    if (u == static_cast<std::uint32_t>(g)) {
-      found = true;
-      break;
-    }
-    if (gu > cost[u]) continue;  // stale entry
-    const int ui = static_cast<int>(u % w), uj = static_cast<int>(u / w);
-    for (int dj = -1; dj <= 1; ++dj) {
-      for (int di = -1; di <= 1; ++di) {
-        if (di == 0 && dj == 0) continue;
-        const int vi = ui + di, vj = uj + dj;
-        if (vi < 0 || vj < 0 || vi >= w || vj >= h) continue;
-        const std::size_t v = static_cast<std::size_t>(vj) * w + vi;
-        if (!free[v]) continue;
-        if (di != 0 && dj != 0 && (!free[static_cast<std::size_t>(uj) * w + vi] || !free[static_cast<std::size_t>(vj) * w + ui])) continue;
-        const float gv = gu + (di != 0 && dj != 0 ? 1.41421356f : 1.0f);
-        if (gv >= cost[v]) continue;
-        cost[v] = gv;
-        parent[v] = u;
-        open.push({gv + heuristic(v), gv, static_cast<std::uint32_t>(v)});
-      }
-    }
-  }
-  if (!found) return nullptr;
+  const std::vector<std::uint32_t> chain =
+      gridShortestChain(free, w, h, static_cast<std::uint32_t>(s), static_cast<std::uint32_t>(g), false);
+  if (chain.empty()) return nullptr;
   // The path's cells, grown by `tube` (square dilation) within the relaxed free space.
   const int k = static_cast<int>(std::ceil(tube / res));
   std::vector<std::uint8_t> in_tube(n, 0);
@@ -185,7 +148,8 @@ std::shared_ptr<const Guide> makeGuide(const maps::FootprintChecker& checker, co
   guide->width = static_cast<std::uint32_t>(w);
   guide->resolution = res;
   guide->origin = checker.origin();
-  for (std::uint32_t c = static_cast<std::uint32_t>(g); c != kNone; c = parent[c]) {
+  for (auto it = chain.rbegin(); it != chain.rend(); ++it) {  // from the goal, as the sampler's cells always were
+    const std::uint32_t c = *it;
     const int ci = static_cast<int>(c % w), cj = static_cast<int>(c / w);
     for (int j = std::max(0, cj - k); j <= std::min(h - 1, cj + k); ++j) {
       for (int i = std::max(0, ci - k); i <= std::min(w - 1, ci + k); ++i) {
@@ -196,7 +160,6 @@ std::shared_ptr<const Guide> makeGuide(const maps::FootprintChecker& checker, co
         }
       }
     }
-    if (c == static_cast<std::uint32_t>(s)) break;
   }
   return guide;
 }

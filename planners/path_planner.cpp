@@ -15,6 +15,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "fourws/angles.hpp"
+#include "fixed_heading_path.hpp"
 #include "fourws/planning/corner_smoothing.hpp"
 #include "ompl_setup.hpp"
 
@@ -193,7 +194,10 @@ PlanResult PathPlanner::plan(const PlanRequest& original, std::stop_token cancel
   const Clock::time_point t_start = Clock::now();
   PlanResult result;
   result.planner = toString(request.planner);
+  std::string held_failure;  // heading fixed: why the held-heading positions did not do
   const auto finish = [&](PlanStatus st, std::string msg) {
+    if (!held_failure.empty() && st != PlanStatus::Exact && st != PlanStatus::Approximate && st != PlanStatus::Cancelled)
+      msg = "held-heading search: " + held_failure + "; the planner: " + msg;
     result.status = st;
     result.message = std::move(msg);
     result.total_time = secondsSince(t_start);
@@ -210,6 +214,50 @@ PlanResult PathPlanner::plan(const PlanRequest& original, std::stop_token cancel
   if (!start_problem.empty()) return finish(PlanStatus::InvalidStart, "start " + poseText(request.start) + " " + start_problem);
   const std::string goal_problem = poseProblem(*checker_, *planning_checker_, request.goal, motionInflation());
   if (!goal_problem.empty()) return finish(PlanStatus::InvalidGoal, "goal " + poseText(request.goal) + " " + goal_problem);
+
+  const auto measure = [&] {
+    result.length = detail::translationLength(result.path);
+    if (request.compute_clearance) {
+      double c = std::numeric_limits<double>::infinity();
+      for (const Pose2& p : result.path) c = std::min(c, checker_->clearance(p));
+      result.min_clearance = c;
+    }
+  };
+
+  // Heading fixed: every path the mode can take lies in the start heading's slice of the
+  // configuration space, so the positions are searched there (fixedHeadingWaypoints). The SE(2)
+  // planner's positions, planned for any heading, seldom fit one (maze, warehouse and yard all
+  // failed so). Where the grid search finds no way (a gap its cells do not resolve), or the
+  // headings do not fit its positions, the planner runs as before.
+  if (request.heading == HeadingMode::Fixed && request.motion == MotionModel::Omnidirectional) {
+    const Clock::time_point t_held = Clock::now();
+    const std::function<bool()> stop = [&] {
+      return cancel.stop_requested() || secondsSince(t_start) >= request.time_budget;
+    };
+    const std::vector<Eigen::Vector2d> points =
+        detail::fixedHeadingWaypoints(*planning_checker_, {request.start.x, request.start.y}, {request.goal.x, request.goal.y},
+                                      request.start.yaw, motionStep(), detail::kMaxGuideCells, stop);
+    if (cancel.stop_requested()) return cancelled();
+    if (points.size() >= 2) {
+      PlanResult held = result;
+      held.planner = "HeldHeading";
+      held.first_solution_time = held.solve_time = secondsSince(t_held);
+      for (std::size_t i = 0; i < points.size(); ++i)
+        held.waypoints.push_back({points[i].x(), points[i].y(), i + 1 < points.size() ? request.start.yaw : request.goal.yaw});
+      const Clock::time_point t_heading = Clock::now();
+      const double limit = std::max(0.01, request.time_budget - secondsSince(t_start));
+      if (applyHeadings(request, *planning_checker_, motionStep(), limit, held, held_failure)) {
+        held.heading_time = secondsSince(t_heading);
+        held.planner_path.clear();  // no other headings to compare: the planner's are these
+        result = std::move(held);
+        measure();
+        return finish(PlanStatus::Exact, "path found (positions by the held-heading grid search)");
+      }
+    } else {
+      held_failure = stop() ? "the budget ended during it"
+                            : "no way with the body held at the start's heading at the grid's resolution";
+    }
+  }
 
   detail::silenceOmplLog();
   try {
@@ -334,12 +382,7 @@ PlanResult PathPlanner::plan(const PlanRequest& original, std::stop_token cancel
       }
       result.heading_time = secondsSince(t_heading);
     }
-    result.length = detail::translationLength(result.path);
-    if (request.compute_clearance) {
-      double c = std::numeric_limits<double>::infinity();
-      for (const Pose2& p : result.path) c = std::min(c, checker_->clearance(p));
-      result.min_clearance = c;
-    }
+    measure();
     if (exact) return finish(PlanStatus::Exact, "path found" + note);
     std::ostringstream os;
     os << "approximate path only: it ends " << result.goal_distance << " (state-space distance) from the goal";

@@ -207,7 +207,7 @@ void addPlanCommand(CLI::App& app, int& exit_code) {
   sub->add_flag("--no-simplify", a->no_simplify, "keep the planner's raw path");
   sub->add_option("--heading", a->heading,
                   "headings along the planned positions: auto (fewest flips and least time), tangent (face the "
-                  "travel direction), fixed (the start heading, crab), free (the SE(2) planner's own)")
+                  "travel direction), fixed (the start heading, crab; positions searched for it), free (the SE(2) planner's own)")
       ->capture_default_str();
   sub->add_flag("--sharp-corners", a->sharp_corners, "do not round the position path's corners into arcs");
   sub->add_option("--spacing", a->spacing, "output pose spacing (m)")->capture_default_str();

@@ -27,7 +27,9 @@ const char* toString(PlanAndTrackStatus status) {
 
 void keepFasterHeadings(planning::PlanResult& plan, const tracking::TrackerConfig& config,
                         const maps::FootprintChecker* body) {
-  if (plan.planner_path.empty() || plan.path.empty()) return;
+  // Tangent and fixed are the caller's constraint (a camera facing ahead, a crab-only body):
+  // only auto's choice is open to the planner's headings.
+  if (plan.planner_path.empty() || plan.path.empty() || plan.heading != planning::toString(planning::HeadingMode::Auto)) return;
   const auto duration = [&](const std::vector<Pose2>& p) {
     try {
       return tracking::ReferenceTrajectory::fromPath(p, config).duration();

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "fourws/maps/path_lower_bound.hpp"
 #include "fourws/planning/corner_smoothing.hpp"
 #include "fourws/planning/heading_profile.hpp"
 #include "fourws/planning/pose_path_check.hpp"
@@ -342,6 +343,82 @@ TEST(PlanHeadings, EveryModeOnTheWarehouseIsFreeByBruteForce) {
     EXPECT_TRUE(posesFreeBruteForce(grid, planner.checker().footprint(), r.path)) << toString(mode);
     EXPECT_TRUE(test::pathIsFree(planner.checker(), r, rq.start, rq.goal, rq.interpolation_spacing));
   }
+}
+
+// Heading fixed plans its positions in the start heading's slice: on the maze and the yard the
+// SE(2) planner's positions did not fit a held heading ("the footprint collides at ..."); now
+// the body is held at the start's heading all the way, turns in place only at the goal, is free
+// by brute force, and the path is no shorter than the inscribed-disk bound.
+TEST(PlanHeadings, FixedHoldsTheStartHeadingOnTheMazeAndTheYard) {
+  struct Case {
+    const char* map;
+    Pose2 start, goal;
+  };
+  for (const Case& c : {Case{"maze", {0.825, 0.825, 0.0}, {14.325, 14.325, 0.5 * kPi}},
+                        Case{"yard", {1.5, 1.5, 0.25 * kPi}, {18.5, 18.5, 0.25 * kPi}}}) {
+    const maps::OccupancyGrid grid = test::projectMap(c.map);
+    const PathPlanner planner(grid, maps::Footprint::paperRobot());
+    PlanRequest rq;
+    rq.start = c.start;
+    rq.goal = c.goal;
+    rq.heading = HeadingMode::Fixed;
+    const PlanResult r = planner.plan(rq);
+    ASSERT_EQ(r.status, PlanStatus::Exact) << c.map << ": " << r.message;
+    EXPECT_EQ(r.planner, "HeldHeading");
+    EXPECT_EQ(r.heading, "fixed");
+    EXPECT_TRUE(r.planner_path.empty());
+    EXPECT_LE(r.total_time, rq.time_budget);
+    ASSERT_GE(r.path.size(), 2u);
+    // The start heading until the goal's position, then the turn in place there.
+    std::size_t k = 0;
+    while (k < r.path.size() && (r.path[k].x != c.goal.x || r.path[k].y != c.goal.y)) {
+      EXPECT_NEAR(angleDiff(r.path[k].yaw, c.start.yaw), 0.0, 1e-9) << c.map << " pose " << k;
+      ++k;
+    }
+    ASSERT_LT(k, r.path.size()) << c.map;
+    for (; k < r.path.size(); ++k) {
+      EXPECT_EQ(r.path[k].x, c.goal.x);
+      EXPECT_EQ(r.path[k].y, c.goal.y);
+    }
+    EXPECT_NEAR(angleDiff(r.path.back().yaw, c.goal.yaw), 0.0, 1e-9);
+    EXPECT_TRUE(posesFreeBruteForce(grid, planner.checker().footprint(), r.path)) << c.map;
+    EXPECT_TRUE(test::pathIsFree(planner.checker(), r, rq.start, rq.goal, rq.interpolation_spacing)) << c.map;
+    const maps::PathLowerBound lb = maps::pathLowerBound(planner.checker(), {c.start.x, c.start.y}, {c.goal.x, c.goal.y});
+    EXPECT_GE(r.length, lb.length) << c.map;
+    EXPECT_LE(r.length, 1.15 * lb.length) << c.map;  // measured 1.11 (maze) and 1.00 (yard)
+  }
+}
+
+// A gap 0.85 m wide in a wall: the body (0.75 m long, 0.80 m wide with its margin, 0.85 m with
+// the planner's motion inflation) passes it held across the wall (heading 90 deg), not held
+// along it. Fixed at 90 deg is planned through the gap; fixed at 0 deg fails, saying why for
+// both position sources (the held-heading search, then the SE(2) planner), with no path.
+TEST(PlanHeadings, FixedPassesAGapOnlyAtTheHeadingThatFits) {
+  const int n = 200;  // 10 m x 10 m at 5 cm; a wall along x = 5 m with the gap at y 4.6..5.45 m
+  std::vector<std::int8_t> cells(static_cast<std::size_t>(n * n), 0);
+  for (int j = 0; j < n; ++j) {
+    if (j >= 92 && j < 109) continue;
+    for (int i = 98; i < 102; ++i) cells[static_cast<std::size_t>(j * n + i)] = 100;
+  }
+  const maps::OccupancyGrid grid(n, n, 0.05, {0.0, 0.0}, cells);
+  const PathPlanner planner(grid, maps::Footprint::paperRobot());
+  PlanRequest rq;
+  rq.heading = HeadingMode::Fixed;
+  rq.time_budget = 0.3;
+  rq.start = {2.0, 5.0, 0.5 * kPi};
+  rq.goal = {8.0, 5.0, 0.5 * kPi};
+  const PlanResult across = planner.plan(rq);
+  ASSERT_EQ(across.status, PlanStatus::Exact) << across.message;
+  EXPECT_EQ(across.planner, "HeldHeading");
+  EXPECT_TRUE(posesFreeBruteForce(grid, planner.checker().footprint(), across.path));
+  for (const Pose2& p : across.path) EXPECT_NEAR(angleDiff(p.yaw, 0.5 * kPi), 0.0, 1e-9);
+  rq.start.yaw = rq.goal.yaw = 0.0;
+  const PlanResult along = planner.plan(rq);
+  EXPECT_FALSE(along.solved());  // the SE(2) planner finds no way either
+  EXPECT_TRUE(along.path.empty());
+  EXPECT_NE(along.message.find("held-heading search: no way with the body held at the start's heading"), std::string::npos)
+      << along.message;
+  EXPECT_NE(along.message.find("; the planner: "), std::string::npos) << along.message;
 }
 
 }  // namespace

@@ -314,6 +314,19 @@ TEST(PathRefinement, KeepFasterHeadingsSaysWhenThePlannersWin) {
   EXPECT_EQ(q.heading, "auto");
   EXPECT_EQ(q.message, "path found");
   EXPECT_EQ(q.path[50].yaw, 0.0);
+  // A heading mode asked for is the caller's constraint: kept even when slower.
+  for (const char* mode : {"fixed", "tangent"}) {
+    planning::PlanResult f;
+    f.status = planning::PlanStatus::Exact;
+    f.message = "path found";
+    f.heading = mode;
+    f.path = wiggle;
+    f.planner_path = straight;
+    keepFasterHeadings(f, cfg);
+    EXPECT_EQ(f.heading, mode);
+    EXPECT_EQ(f.message, "path found");
+    EXPECT_EQ(f.path[50].yaw, wiggle[50].yaw);
+  }
 }
 
 }  // namespace

@@ -92,7 +92,8 @@ struct ReferenceResult {
 /// ones) the one whose timed reference for `config` arrives sooner becomes plan.path
 /// (plan.heading "free" when that is the planner's, and plan.message then ends with "; kept
 /// the planner's headings (reference A s, with the MODE headings B s)"); the length follows,
-/// and the clearance when `body` (the body checker) is given. Unchanged without a planner_path.
+/// and the clearance when `body` (the body checker) is given. Unchanged without a planner_path,
+/// and unless plan.heading is "auto": a tangent or fixed heading asked for is kept.
 void keepFasterHeadings(planning::PlanResult& plan, const tracking::TrackerConfig& config,
                         const maps::FootprintChecker* body = nullptr);
 

@@ -46,7 +46,11 @@ struct PlanRequest {
   /// planned (heading_profile.hpp). Auto (default): the heading search, falling back to the
   /// planner's own where no free profile is found (fourws::planForRobot then refines the
   /// result against the timed reference, keeping the wheels off the steering range's ends);
-  /// Free: the planner's own; Tangent and Fixed fail the plan where they do not fit.
+  /// Free: the planner's own; Tangent fails the plan where it does not fit. Fixed searches the
+  /// positions itself, for the body held at the start's heading (an A* over the grid cells
+  /// where that heading is free, pulled taut; PlanResult::planner "HeldHeading", no planner_path,
+  /// the seed unused), turns in place at the goal, and falls back to the planner's positions
+  /// where that finds no way; the plan fails, naming both reasons, where neither fits.
   HeadingMode heading = HeadingMode::Auto;
   /// With a heading mode other than Free: the time (s) kept for the heading stage at the end
   /// of time_budget. The planner and its shortcutting stop that long before the budget ends

@@ -26,6 +26,8 @@ const char* toString(PlanStatus status);
 struct PlanResult {
   PlanStatus status = PlanStatus::Failed;
   std::string message;
+  /// The planner's name (toString(PlannerType)), or "HeldHeading" when heading Fixed's own
+  /// search gave the positions (PlanRequest::heading).
   std::string planner;
   /// The path in driving order, interpolated to the requested spacing (empty without a path).
   std::vector<Pose2> path;
