@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <iomanip>
+#include <optional>
 #include <sstream>
 #include <cmath>
 #include <limits>
@@ -25,19 +26,26 @@ const char* toString(PlanAndTrackStatus status) {
   return "unknown";
 }
 
+namespace {
+
+// The duration of the path's timed reference, +inf when it cannot be timed.
+double referenceSeconds(const std::vector<Pose2>& path, const tracking::TrackerConfig& config) {
+  if (path.size() < 2) return std::numeric_limits<double>::infinity();
+  try {
+    return tracking::ReferenceTrajectory::fromPath(path, config).duration();
+  } catch (const std::invalid_argument&) {
+    return std::numeric_limits<double>::infinity();
+  }
+}
+
+}  // namespace
+
 void keepFasterHeadings(planning::PlanResult& plan, const tracking::TrackerConfig& config,
                         const maps::FootprintChecker* body) {
   // Tangent and fixed are the caller's constraint (a camera facing ahead, a crab-only body):
   // only auto's choice is open to the planner's headings.
   if (plan.planner_path.empty() || plan.path.empty() || plan.heading != planning::toString(planning::HeadingMode::Auto)) return;
-  const auto duration = [&](const std::vector<Pose2>& p) {
-    try {
-      return tracking::ReferenceTrajectory::fromPath(p, config).duration();
-    } catch (const std::invalid_argument&) {
-      return std::numeric_limits<double>::infinity();
-    }
-  };
-  const double chosen = duration(plan.path), planner = duration(plan.planner_path);
+  const double chosen = referenceSeconds(plan.path, config), planner = referenceSeconds(plan.planner_path, config);
   if (planner < chosen) {
     std::swap(plan.path, plan.planner_path);
     std::ostringstream os;
@@ -78,32 +86,66 @@ planning::PlanResult planForRobot(const planning::PathPlanner& planner, const pl
   keepFasterHeadings(r, config, &planner.checker());
   if (!refine || !r.solved() || r.path.size() < 3 || cancel.stop_requested()) return r;
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
-  const double left = request.time_budget - elapsed();
-  if (!(left > 0.0)) return r;
-  RefineOptions ro;
-  ro.time_limit = left;
-  ro.max_evaluations = 3000;  // on short paths the cap ends it first: the same path for a seed
-  ro.seed = request.seed;
-  ro.step = planner.motionStep();
-  ro.spacing = request.interpolation_spacing;
-  ro.cancel = cancel;
-  const double t_refine = elapsed();
-  RefineResult rr = refinePath(r.path, config, planner.planningChecker(), ro);
-  r.refine_time = elapsed() - t_refine;
-  if (rr.changed) {
-    r.path = std::move(rr.path);
-    r.heading = planning::toString(planning::HeadingMode::Auto);
-    double length = 0.0;
-    for (std::size_t k = 1; k < r.path.size(); ++k)
-      length += std::hypot(r.path[k].x - r.path[k - 1].x, r.path[k].y - r.path[k - 1].y);
-    r.length = length;
-    if (std::isfinite(r.min_clearance)) {
-      double c = std::numeric_limits<double>::infinity();
-      for (const Pose2& p : r.path) c = std::min(c, planner.checker().clearance(p));
-      r.min_clearance = c;
+  // Heading fixed's own plan (the body held at the start's heading; its search takes tens of
+  // ms) is made now and kept at the end instead of the refined plan when its reference arrives
+  // sooner: where the start's heading suits the whole way (the yard, start and goal at 45 deg)
+  // it has no flip at all. Judged after the refinement, which shortens the plan's reference
+  // more than the held path's (maze_corners: judged before it, 3 of 6 seeds arrived 14-16 s
+  // later).
+  std::optional<planning::PlanResult> held;
+  double held_time = 0.0;
+  {
+    planning::PlanRequest hq = request;
+    hq.heading = planning::HeadingMode::Fixed;
+    hq.heading_time.reset();
+    hq.time_budget = std::min(0.1 * request.time_budget, request.time_budget - elapsed());
+    if (hq.time_budget > 0.0) {
+      held = planner.plan(hq, cancel);
+      held_time = held->total_time;
+      if (cancel.stop_requested()) return r;
+      if (!held->solved() || held->path.size() < 3) held.reset();
     }
   }
-  r.total_time += r.refine_time;
+  const double left = request.time_budget - elapsed();
+  if (left > 0.0) {
+    RefineOptions ro;
+    ro.time_limit = left;
+    ro.max_evaluations = 3000;  // on short paths the cap ends it first: the same path for a seed
+    ro.seed = request.seed;
+    ro.step = planner.motionStep();
+    ro.spacing = request.interpolation_spacing;
+    ro.cancel = cancel;
+    const double t_refine = elapsed();
+    RefineResult rr = refinePath(r.path, config, planner.planningChecker(), ro);
+    r.refine_time = elapsed() - t_refine;
+    if (rr.changed) {
+      r.path = std::move(rr.path);
+      r.heading = planning::toString(planning::HeadingMode::Auto);
+      double length = 0.0;
+      for (std::size_t k = 1; k < r.path.size(); ++k)
+        length += std::hypot(r.path[k].x - r.path[k - 1].x, r.path[k].y - r.path[k - 1].y);
+      r.length = length;
+      if (std::isfinite(r.min_clearance)) {
+        double c = std::numeric_limits<double>::infinity();
+        for (const Pose2& p : r.path) c = std::min(c, planner.checker().clearance(p));
+        r.min_clearance = c;
+      }
+    }
+  }
+  r.total_time += held_time + r.refine_time;
+  if (held && !cancel.stop_requested()) {
+    const double held_s = referenceSeconds(held->path, config), plan_s = referenceSeconds(r.path, config);
+    if (held_s < plan_s) {
+      std::ostringstream os;
+      os << std::fixed << std::setprecision(2) << r.message << "; held at the start's heading instead (reference "
+         << held_s << " s, the plan's " << plan_s << " s)";
+      held->message = os.str();
+      held->heading = planning::toString(planning::HeadingMode::Auto);
+      held->total_time = r.total_time;
+      held->refine_time = r.refine_time;
+      r = std::move(*held);
+    }
+  }
   return r;
 }
 

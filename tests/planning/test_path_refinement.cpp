@@ -284,6 +284,45 @@ TEST(PathRefinement, PlanForRobotRefinesOnlyAuto) {
   EXPECT_THROW(planForRobot(planner, rq, cfg, {}, 1.5), std::invalid_argument);
 }
 
+// planForRobot (heading auto) also makes heading fixed's plan, the body held at the start's
+// heading, and keeps it when its reference arrives sooner than the refined plan's: never later
+// than either. On the yard (start and goal at 45 deg) the held plan has no flip; before, auto
+// gave 35.3 s there against 30.5 s held (docs/planning.md, eighth pass).
+TEST(PathRefinement, PlanForRobotArrivesNoLaterThanTheHeldHeading) {
+  struct Case {
+    const char* map;
+    Pose2 start, goal;
+  };
+  const tracking::TrackerConfig cfg;
+  const auto seconds = [&](const std::vector<Pose2>& p) { return tracking::ReferenceTrajectory::fromPath(p, cfg).duration(); };
+  for (const Case& c : {Case{"yard", {1.5, 1.5, 0.25 * kPi}, {18.5, 18.5, 0.25 * kPi}},
+                        Case{"open_field", {1.5, 1.5, 0.0}, {18.5, 13.5, 0.5 * kPi}}}) {
+    const maps::OccupancyGrid grid = planning::test::projectMap(c.map);
+    const maps::Footprint fp = maps::Footprint::paperRobot();
+    const planning::PathPlanner planner(grid, fp);
+    planning::PlanRequest rq;
+    rq.start = c.start;
+    rq.goal = c.goal;
+    rq.time_budget = 1.0;
+    const planning::PlanResult a = planForRobot(planner, rq, cfg);
+    ASSERT_TRUE(a.solved()) << c.map << ": " << a.message;
+    EXPECT_EQ(a.heading, "auto");
+    rq.heading = planning::HeadingMode::Fixed;
+    const planning::PlanResult held = planner.plan(rq);
+    ASSERT_TRUE(held.solved()) << c.map << ": " << held.message;
+    EXPECT_LE(seconds(a.path), seconds(held.path) + 1e-9) << c.map;
+    // The message says when the held plan won, and only then is it the path.
+    const bool won = a.message.find("held at the start's heading instead") != std::string::npos;
+    EXPECT_EQ(won, a.planner == "HeldHeading") << c.map << ": " << a.message;
+    if (won) {
+      ASSERT_EQ(a.path.size(), held.path.size());
+      EXPECT_EQ(a.path[a.path.size() / 2].x, held.path[held.path.size() / 2].x);
+    }
+    EXPECT_TRUE(posesFreeBruteForce(grid, fp, a.path)) << c.map;
+    expectWithinLimits(audit(tracking::ReferenceTrajectory::fromPath(a.path, cfg), cfg), c.map);
+  }
+}
+
 // Of a plan's headings and the planner's own the faster reference is kept, and the message
 // says when that is the planner's (on the warehouse the search's profile was slower and
 // nothing showed it: the refinement then reported "auto").

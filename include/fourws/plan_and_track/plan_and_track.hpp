@@ -104,7 +104,11 @@ void keepFasterHeadings(planning::PlanResult& plan, const tracking::TrackerConfi
 /// (path_refinement.hpp) improves that one against the timed reference for `config` until the
 /// budget ends (or 3000 timed references: then the same path for a seed
 /// and a deterministic planner), every change re-checked with planner.planningChecker();
-/// PlanResult::refine_time says how long. Other modes: plan() and keepFasterHeadings() only.
+/// PlanResult::refine_time says how long. Before the refinement it also plans with heading
+/// Fixed (at most a tenth of the budget: the body held at the start's heading), and that plan
+/// is the result when its reference arrives sooner than the refined one's (PlanResult::planner
+/// "HeldHeading", heading "auto", the message says so). Other modes: plan() and
+/// keepFasterHeadings() only.
 /// @throws std::invalid_argument for a malformed request or refine_share outside [0, 0.9].
 planning::PlanResult planForRobot(const planning::PathPlanner& planner, const planning::PlanRequest& request,
                                   const tracking::TrackerConfig& config, std::stop_token cancel = {},
