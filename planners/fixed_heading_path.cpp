@@ -40,7 +40,10 @@ std::vector<Eigen::Vector2d> fixedHeadingWaypoints(const maps::FootprintChecker&
   if (s == g) return sight(start, goal) ? std::vector<Eigen::Vector2d>{start, goal} : std::vector<Eigen::Vector2d>{};
 
   std::vector<std::uint8_t> free(n);
-  for (std::size_t c = 0; c < n; ++c) free[c] = freeAt(centre(c)) ? 1 : 0;
+  for (std::size_t c = 0; c < n; ++c) {
+    if (c % static_cast<std::size_t>(w) == 0 && stop && stop()) return {};  // a row at a time
+    free[c] = freeAt(centre(c)) ? 1 : 0;
+  }
   free[static_cast<std::size_t>(s)] = free[static_cast<std::size_t>(g)] = 1;
   if (stop && stop()) return {};
 
