@@ -108,6 +108,9 @@ bool applyHeadings(const PlanRequest& rq, const maps::FootprintChecker& planning
   hp.spacing = rq.interpolation_spacing;
   CornerSmoothingOptions corners;
   corners.spacing = rq.interpolation_spacing;
+  // The arc at which the steering rate lets the robot pass a corner at v_max.
+  corners.wide_radius = rq.limits.v_max / rq.limits.steer_rate_max;
+  if (rq.heading == HeadingMode::Fixed) corners.held_heading = rq.start.yaw;
   const auto use = [&](HeadingProfile& profile, bool round) {
     result.planner_path = std::move(result.path);
     result.path = std::move(profile.poses);

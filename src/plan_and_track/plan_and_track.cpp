@@ -28,14 +28,25 @@ const char* toString(PlanAndTrackStatus status) {
 
 namespace {
 
-// The duration of the path's timed reference, +inf when it cannot be timed.
-double referenceSeconds(const std::vector<Pose2>& path, const tracking::TrackerConfig& config) {
-  if (path.size() < 2) return std::numeric_limits<double>::infinity();
+// The duration of the path's timed reference and its re-steering stops (legs after the first);
+// +inf and 0 when it cannot be timed.
+struct Timing {
+  double seconds = std::numeric_limits<double>::infinity();
+  std::size_t stops = 0;
+};
+
+Timing timing(const std::vector<Pose2>& path, const tracking::TrackerConfig& config) {
+  if (path.size() < 2) return {};
   try {
-    return tracking::ReferenceTrajectory::fromPath(path, config).duration();
+    const auto ref = tracking::ReferenceTrajectory::fromPath(path, config);
+    return {ref.duration(), ref.legs().empty() ? 0 : ref.legs().size() - 1};
   } catch (const std::invalid_argument&) {
-    return std::numeric_limits<double>::infinity();
+    return {};
   }
+}
+
+double referenceSeconds(const std::vector<Pose2>& path, const tracking::TrackerConfig& config) {
+  return timing(path, config).seconds;
 }
 
 }  // namespace
@@ -88,8 +99,8 @@ planning::PlanResult planForRobot(const planning::PathPlanner& planner, const pl
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   // Heading fixed's own plan (the body held at the start's heading; its search takes tens of
   // ms) is made now and kept at the end instead of the refined plan when its reference arrives
-  // sooner: where the start's heading suits the whole way (the yard, start and goal at 45 deg)
-  // it has no flip at all. Judged after the refinement, which shortens the plan's reference
+  // sooner with no more re-steering stops: where the start's heading suits the whole way (the
+  // yard, start and goal at 45 deg) it has no flip at all. Judged after the refinement, which shortens the plan's reference
   // more than the held path's (maze_corners: judged before it, 3 of 6 seeds arrived 14-16 s
   // later).
   std::optional<planning::PlanResult> held;
@@ -134,11 +145,14 @@ planning::PlanResult planForRobot(const planning::PathPlanner& planner, const pl
   }
   r.total_time += held_time + r.refine_time;
   if (held && !cancel.stop_requested()) {
-    const double held_s = referenceSeconds(held->path, config), plan_s = referenceSeconds(r.path, config);
-    if (held_s < plan_s) {
+    // Sooner and with no more re-steering stops: on the maze, held along the walls, it arrived
+    // sooner with 10 stops and 34 wheel flips against the plan's 6-7 stops and 12-20 flips.
+    const Timing h = timing(held->path, config), p = timing(r.path, config);
+    if (h.seconds < p.seconds && h.stops <= p.stops) {
       std::ostringstream os;
       os << std::fixed << std::setprecision(2) << r.message << "; held at the start's heading instead (reference "
-         << held_s << " s, the plan's " << plan_s << " s)";
+         << h.seconds << " s, " << h.stops << " re-steering stops; the plan's " << p.seconds << " s, " << p.stops
+         << ")";
       held->message = os.str();
       held->heading = planning::toString(planning::HeadingMode::Auto);
       held->total_time = r.total_time;

@@ -18,6 +18,7 @@ target_link_libraries(fourws_planning_tests PRIVATE fourws::planning GTest::gtes
 # The timed reference (fourws::tracking) through rounded corners.
 add_executable(fourws_smoothed_reference_tests test_smoothed_reference.cpp)
 target_include_directories(fourws_smoothed_reference_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(fourws_smoothed_reference_tests PRIVATE FOURWS_PROJECT_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps")
 target_link_libraries(fourws_smoothed_reference_tests PRIVATE fourws::planning fourws::tracking GTest::gtest_main fourws_warnings)
 gtest_discover_tests(fourws_smoothed_reference_tests DISCOVERY_TIMEOUT 60)
 

@@ -193,6 +193,14 @@ TEST(SmoothCorners, RejectsBadOptionsAndKeepsCornersWithoutRoom) {
   o.spacing = 0.0;
   EXPECT_THROW(smoothCorners({{1, 1}, {2, 2}}, c, o), std::invalid_argument);
   o.spacing = 0.05;
+  for (const double bad : {-0.1, std::nan("")}) {
+    CornerSmoothingOptions w = o;
+    w.wide_radius = bad;
+    EXPECT_THROW(smoothCorners({{1, 1}, {2, 2}}, c, w), std::invalid_argument);
+    CornerSmoothingOptions h = o;
+    h.held_heading = bad == -0.1 ? std::numeric_limits<double>::infinity() : bad;
+    EXPECT_THROW(smoothCorners({{1, 1}, {2, 2}}, c, h), std::invalid_argument);
+  }
   o.max_radius = 0.5 * o.min_radius;  // no arcs: the polyline as given, resampled
   const std::vector<Vec> sharp = smoothCorners({{1.5, 1.75}, {6.75, 1.75}, {6.75, 7.5}}, c, o);
   EXPECT_NEAR(length(sharp), 5.25 + 5.75, 1e-9);

@@ -285,8 +285,8 @@ TEST(PathRefinement, PlanForRobotRefinesOnlyAuto) {
 }
 
 // planForRobot (heading auto) also makes heading fixed's plan, the body held at the start's
-// heading, and keeps it when its reference arrives sooner than the refined plan's: never later
-// than either. On the yard (start and goal at 45 deg) the held plan has no flip; before, auto
+// heading, and keeps it when its reference arrives sooner than the refined plan's with no more
+// re-steering stops. On the yard (start and goal at 45 deg) the held plan has no flip; before, auto
 // gave 35.3 s there against 30.5 s held (docs/planning.md, eighth pass).
 TEST(PathRefinement, PlanForRobotArrivesNoLaterThanTheHeldHeading) {
   struct Case {
@@ -294,7 +294,6 @@ TEST(PathRefinement, PlanForRobotArrivesNoLaterThanTheHeldHeading) {
     Pose2 start, goal;
   };
   const tracking::TrackerConfig cfg;
-  const auto seconds = [&](const std::vector<Pose2>& p) { return tracking::ReferenceTrajectory::fromPath(p, cfg).duration(); };
   for (const Case& c : {Case{"yard", {1.5, 1.5, 0.25 * kPi}, {18.5, 18.5, 0.25 * kPi}},
                         Case{"open_field", {1.5, 1.5, 0.0}, {18.5, 13.5, 0.5 * kPi}}}) {
     const maps::OccupancyGrid grid = planning::test::projectMap(c.map);
@@ -310,7 +309,11 @@ TEST(PathRefinement, PlanForRobotArrivesNoLaterThanTheHeldHeading) {
     rq.heading = planning::HeadingMode::Fixed;
     const planning::PlanResult held = planner.plan(rq);
     ASSERT_TRUE(held.solved()) << c.map << ": " << held.message;
-    EXPECT_LE(seconds(a.path), seconds(held.path) + 1e-9) << c.map;
+    // Never later than the held plan unless that one stops more often.
+    const auto ra = tracking::ReferenceTrajectory::fromPath(a.path, cfg), rh = tracking::ReferenceTrajectory::fromPath(held.path, cfg);
+    if (rh.legs().size() <= ra.legs().size()) {
+      EXPECT_LE(ra.duration(), rh.duration() + 1e-9) << c.map;
+    }
     // The message says when the held plan won, and only then is it the path.
     const bool won = a.message.find("held at the start's heading instead") != std::string::npos;
     EXPECT_EQ(won, a.planner == "HeldHeading") << c.map << ": " << a.message;

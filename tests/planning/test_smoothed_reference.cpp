@@ -11,6 +11,7 @@
 #include "fourws/planning/corner_smoothing.hpp"
 #include "fourws/planning/heading_profile.hpp"
 #include "fourws/tracking/reference_trajectory.hpp"
+#include "planning/planning_test_util.hpp"
 #include "planning/reference_audit.hpp"
 
 namespace fourws::planning {
@@ -49,6 +50,50 @@ TEST(SmoothedReference, RoundedCornerIsDrivenWithoutStoppingWithinTheLimits) {
   EXPECT_LT(round.length(), sharp.length());
   expectWithinLimits(audit(round, cfg), "rounded corner");
   expectWithinLimits(audit(sharp, cfg), "sharp corner");
+}
+
+// A taut corner round the corner of a block, crabbed at heading 0 (a held-heading path touches
+// the block's configuration-space corner at its vertex): inside the corner there is room only
+// for a small arc, and the reference slows far down for the wheels' 53 deg swing. With
+// wide_radius the vertex moves outward so that a 0.5 m arc passes through it: every point is
+// free at the held heading by the brute-force test, the path stays within 2 cm of the old
+// vertex and is a little longer, and the reference is faster and within the limits.
+TEST(SmoothedReference, TautCornerMovedOutwardTakesTheWideArc) {
+  const int n = 240;  // 12 m x 12 m; the block: x in [5, 10], y in [0, 4]
+  std::vector<std::int8_t> cells(static_cast<std::size_t>(n * n), 0);
+  for (int j = 0; j < 80; ++j)
+    for (int i = 100; i < 200; ++i) cells[static_cast<std::size_t>(j * n + i)] = 100;
+  const maps::OccupancyGrid g(n, n, 0.05, {0.0, 0.0}, cells);
+  const maps::Footprint fp = maps::Footprint::paperRobot();  // 0.375 x 0.40 m half extents
+  // Checked grown by 2.5 cm at points 1 cm apart, so that the brute-force test of the motions
+  // between the points (the real footprint) must pass where the smoothing's checks did.
+  const maps::FootprintChecker c(g, fp.inflated(0.025));
+  const Vec vertex(4.585, 4.425);  // 1.5 and 2.5 cm off the block's corner grown by the checked footprint, (4.60, 4.40)
+  const std::vector<Vec> corner{{3.5, 1.0}, vertex, {9.0, 6.0}};
+  CornerSmoothingOptions tight;
+  tight.spacing = 0.01;
+  tight.held_heading = 0.0;
+  CornerSmoothingOptions wide = tight;
+  wide.wide_radius = 0.5;
+  const RoundedPath inside = roundCorners(corner, c, tight, {});
+  const RoundedPath moved = roundCorners(corner, c, wide, {});
+  ASSERT_EQ(inside.radius.size(), 3u);
+  ASSERT_EQ(moved.radius.size(), 3u);
+  EXPECT_LT(inside.radius[1], 0.25);
+  EXPECT_NEAR(moved.radius[1], 0.5, 1e-12);
+  const std::vector<Pose2> a = crab(inside.points, 0.0), b = crab(moved.points, 0.0);
+  EXPECT_TRUE(test::posesFreeBruteForce(g, fp, a));
+  EXPECT_TRUE(test::posesFreeBruteForce(g, fp, b));
+  double nearest = 1e9;
+  for (const Vec& p : moved.points) nearest = std::min(nearest, (p - vertex).norm());
+  EXPECT_LT(nearest, 0.02);
+  const tracking::TrackerConfig cfg;
+  const auto slow = tracking::ReferenceTrajectory::fromPath(a, cfg);
+  const auto fast = tracking::ReferenceTrajectory::fromPath(b, cfg);
+  EXPECT_GT(fast.length(), slow.length());
+  EXPECT_LT(fast.length(), slow.length() + 0.05);
+  EXPECT_LT(fast.duration(), slow.duration() - 0.2) << slow.duration() << " s; radius " << inside.radius[1];
+  expectWithinLimits(audit(fast, cfg), "taut corner moved outward");
 }
 
 // Seeded random polylines in an open field, rounded, with headings from the search: the

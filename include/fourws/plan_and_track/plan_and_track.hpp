@@ -106,7 +106,8 @@ void keepFasterHeadings(planning::PlanResult& plan, const tracking::TrackerConfi
 /// and a deterministic planner), every change re-checked with planner.planningChecker();
 /// PlanResult::refine_time says how long. Before the refinement it also plans with heading
 /// Fixed (at most a tenth of the budget: the body held at the start's heading), and that plan
-/// is the result when its reference arrives sooner than the refined one's (PlanResult::planner
+/// is the result when its reference arrives sooner than the refined one's, with no more
+/// re-steering stops (PlanResult::planner
 /// "HeldHeading", heading "auto", the message says so). Other modes: plan() and
 /// keepFasterHeadings() only.
 /// @throws std::invalid_argument for a malformed request or refine_share outside [0, 0.9].

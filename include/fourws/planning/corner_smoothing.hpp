@@ -2,6 +2,7 @@
 /// @file corner_smoothing.hpp
 /// Rounds the corners of a body-origin polyline into circular arcs where the map allows.
 
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -16,13 +17,25 @@ struct CornerSmoothingOptions {
   /// m, arcs are halved down to this; below it the corner stays (max_radius < min_radius: no arcs)
   double min_radius = 0.1;
   double heading_step = 0.1745;  ///< rad between the headings tried at each arc point, > 0
+  /// m, >= 0: a corner whose arc would be smaller than this (a taut path touches the obstacle
+  /// at its vertex, leaving no room inside) is first tried wider: its vertex moved outward
+  /// along the bisector just so far that an arc of this radius (halved while still larger
+  /// than the arc it had) passes through the old vertex, when the moved legs and the arc admit some
+  /// free heading at every point. 0: never. The arc at which the steering rate allows v_max
+  /// is v_max / steer_rate_max (PathPlanner sets that).
+  double wide_radius = 0.0;
+  /// Set: every point is checked at this heading only (heading fixed: the body held at it)
+  /// instead of some heading_step-spaced one.
+  std::optional<double> held_heading;
 };
 
-/// The polyline (consecutive duplicates and collinear points dropped) with each corner
-/// replaced by the arc tangent to both legs, of the largest radius (max_radius, halved down to
+/// The polyline (consecutive duplicates and collinear points dropped; corners moved outward
+/// first where options.wide_radius asks) with each corner replaced by the arc tangent to both
+/// legs, of the largest radius (max_radius, halved down to
 /// min_radius) that uses at most half of each inner leg (all of an end leg) and whose every
 /// point admits some free heading of `checker` (tried every heading_step). The arc is shorter
-/// than the corner it replaces. The check is only necessary for a collision-free path: the
+/// than the corner it replaces (a moved corner's is longer than the old corner by at most
+/// a few cm). The check is only necessary for a collision-free path: the
 /// caller chooses the headings and validates them (chooseHeadings()). Output points are at
 /// most `spacing` apart and begin and end at the polyline's ends.
 /// @throws std::invalid_argument naming the option and value.
