@@ -260,6 +260,7 @@ PlanResult PathPlanner::plan(const PlanRequest& original, std::stop_token cancel
       held_failure = stop() ? "the budget ended during it"
                             : "no way with the body held at the start's heading at the grid's resolution";
     }
+    if (!request.held_fallback) return finish(PlanStatus::Failed, "no planner fallback (held_fallback false)");
   }
 
   detail::silenceOmplLog();

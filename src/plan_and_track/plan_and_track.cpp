@@ -108,6 +108,7 @@ planning::PlanResult planForRobot(const planning::PathPlanner& planner, const pl
   {
     planning::PlanRequest hq = request;
     hq.heading = planning::HeadingMode::Fixed;
+    hq.held_fallback = false;  // the planner's positions were planned above already
     hq.heading_time.reset();
     hq.time_budget = std::min(0.1 * request.time_budget, request.time_budget - elapsed());
     if (hq.time_budget > 0.0) {

@@ -427,6 +427,13 @@ TEST(PlanHeadings, FixedPassesAGapOnlyAtTheHeadingThatFits) {
   EXPECT_NE(along.message.find("held-heading search: no way with the body held at the start's heading"), std::string::npos)
       << along.message;
   EXPECT_NE(along.message.find("; the planner: "), std::string::npos) << along.message;
+  // Without the planner's fallback: failed at once, saying so, the planner not run.
+  rq.held_fallback = false;
+  const PlanResult alone = planner.plan(rq);
+  EXPECT_EQ(alone.status, PlanStatus::Failed);
+  EXPECT_TRUE(alone.path.empty());
+  EXPECT_NE(alone.message.find("no planner fallback"), std::string::npos) << alone.message;
+  EXPECT_TRUE(std::isnan(alone.first_solution_time));
 }
 
 }  // namespace

@@ -105,7 +105,8 @@ void keepFasterHeadings(planning::PlanResult& plan, const tracking::TrackerConfi
 /// budget ends (or 3000 timed references: then the same path for a seed
 /// and a deterministic planner), every change re-checked with planner.planningChecker();
 /// PlanResult::refine_time says how long. Before the refinement it also plans with heading
-/// Fixed (at most a tenth of the budget: the body held at the start's heading), and that plan
+/// Fixed (held_fallback false, at most a tenth of the budget: the body held at the start's
+/// heading), and that plan
 /// is the result when its reference arrives sooner than the refined one's, with no more
 /// re-steering stops (PlanResult::planner
 /// "HeldHeading", heading "auto", the message says so). Other modes: plan() and

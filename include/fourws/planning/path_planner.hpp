@@ -52,6 +52,10 @@ struct PlanRequest {
   /// the seed unused), turns in place at the goal, and falls back to the planner's positions
   /// where that finds no way; the plan fails, naming both reasons, where neither fits.
   HeadingMode heading = HeadingMode::Auto;
+  /// Heading Fixed: where the held-heading search's positions do not do, try the planner's
+  /// (false: the plan fails there at once; fourws::planForRobot, whose held alternative is
+  /// worth only the search's few ms).
+  bool held_fallback = true;
   /// With a heading mode other than Free: the time (s) kept for the heading stage at the end
   /// of time_budget. The planner and its shortcutting stop that long before the budget ends
   /// (longer, once the first path shows that the search needs more: about 0.4 ms per output
