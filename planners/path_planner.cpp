@@ -237,28 +237,34 @@ PlanResult PathPlanner::plan(const PlanRequest& original, std::stop_token cancel
     const std::function<bool()> stop = [&] {
       return cancel.stop_requested() || secondsSince(t_start) >= request.time_budget;
     };
-    const std::vector<Eigen::Vector2d> points =
-        detail::fixedHeadingWaypoints(*planning_checker_, {request.start.x, request.start.y}, {request.goal.x, request.goal.y},
-                                      request.start.yaw, motionStep(), detail::kMaxGuideCells, stop);
-    if (cancel.stop_requested()) return cancelled();
-    if (points.size() >= 2) {
-      PlanResult held = result;
-      held.planner = "HeldHeading";
-      held.first_solution_time = held.solve_time = secondsSince(t_held);
-      for (std::size_t i = 0; i < points.size(); ++i)
-        held.waypoints.push_back({points[i].x(), points[i].y(), i + 1 < points.size() ? request.start.yaw : request.goal.yaw});
-      const Clock::time_point t_heading = Clock::now();
-      const double limit = std::max(0.01, request.time_budget - secondsSince(t_start));
-      if (applyHeadings(request, *planning_checker_, motionStep(), limit, held, held_failure)) {
-        held.heading_time = secondsSince(t_heading);
-        held.planner_path.clear();  // no other headings to compare: the planner's are these
-        result = std::move(held);
-        measure();
-        return finish(PlanStatus::Exact, "path found (positions by the held-heading grid search)");
+    // Like the planner's errors below, an error here (memory) is a result, not an escape: it
+    // becomes the held search's failure, and the planner runs.
+    try {
+      const std::vector<Eigen::Vector2d> points =
+          detail::fixedHeadingWaypoints(*planning_checker_, {request.start.x, request.start.y}, {request.goal.x, request.goal.y},
+                                        request.start.yaw, motionStep(), detail::kMaxGuideCells, stop);
+      if (cancel.stop_requested()) return cancelled();
+      if (points.size() >= 2) {
+        PlanResult held = result;
+        held.planner = "HeldHeading";
+        held.first_solution_time = held.solve_time = secondsSince(t_held);
+        for (std::size_t i = 0; i < points.size(); ++i)
+          held.waypoints.push_back({points[i].x(), points[i].y(), i + 1 < points.size() ? request.start.yaw : request.goal.yaw});
+        const Clock::time_point t_heading = Clock::now();
+        const double limit = std::max(0.01, request.time_budget - secondsSince(t_start));
+        if (applyHeadings(request, *planning_checker_, motionStep(), limit, held, held_failure)) {
+          held.heading_time = secondsSince(t_heading);
+          held.planner_path.clear();  // no other headings to compare: the planner's are these
+          result = std::move(held);
+          measure();
+          return finish(PlanStatus::Exact, "path found (positions by the held-heading grid search)");
+        }
+      } else {
+        held_failure = stop() ? "the budget ended during it"
+                              : "no way with the body held at the start's heading at the grid's resolution";
       }
-    } else {
-      held_failure = stop() ? "the budget ended during it"
-                            : "no way with the body held at the start's heading at the grid's resolution";
+    } catch (const std::exception& e) {
+      held_failure = std::string("error: ") + e.what();
     }
     if (!request.held_fallback) return finish(PlanStatus::Failed, "no planner fallback (held_fallback false)");
   }
