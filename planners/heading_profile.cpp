@@ -45,6 +45,8 @@ void validate(const HeadingProblem& p, double step) {
     os << "time_limit = " << p.time_limit << ": must be > 0 (s)";
   } else if (!std::isfinite(p.flip_hysteresis) || p.flip_hysteresis < 0.0) {
     os << "flip_hysteresis = " << p.flip_hysteresis << ": must be finite and >= 0 (rad)";
+  } else if (!(p.resteer_angle > 0.0)) {
+    os << "resteer_angle = " << p.resteer_angle << ": must be > 0 (rad; +inf: no junction cost)";
   } else if (!std::isfinite(p.range_margin) || p.range_margin < 0.0) {
     os << "range_margin = " << p.range_margin << ": must be finite and >= 0 (rad)";
   } else if (!std::isfinite(p.margin_weight) || p.margin_weight < 0.0) {
@@ -134,6 +136,11 @@ class Search {
     flip_cost_ = stop + (steer_finite ? steerTime(kPi, rate, acc) : 0.0);
     turn_cost_ = stop + (steer_finite ? 2.0 * steerTime(0.5 * kPi, rate, acc) : 0.0);
     inv_v_ = std::isfinite(v) ? 1.0 / v : 1.0;
+    jump_on_ = steer_finite && std::isfinite(p.resteer_angle);
+    resteer_ = p.resteer_angle;
+    rate_ = rate;
+    acc_ = acc;
+    stop_ = stop;
     margin_on_ = p.range_margin > 0.0 && p.margin_weight > 0.0;
     headings_.resize(static_cast<std::size_t>(H_));
     cos_.resize(static_cast<std::size_t>(H_));
@@ -165,6 +172,9 @@ class Search {
     const std::size_t N = p_.positions.size() - 1;
     const std::size_t S = static_cast<std::size_t>(H_) * kMasks;
     std::vector<double> cur(S, kInf), next(S, kInf);
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    const Angles none{nan, nan, nan, nan};
+    std::vector<Angles> cur_ang(S, none), next_ang(S, none);
     std::vector<std::int32_t> back((N + 1) * S, -1);
     std::vector<double> start_turn(static_cast<std::size_t>(H_), 0.0);  // signed rotation at the start
     reachBackwards();
@@ -184,6 +194,7 @@ class Search {
     }
     for (std::size_t k = 0; k < N; ++k) {
       std::fill(next.begin(), next.end(), kInf);
+      std::fill(next_ang.begin(), next_ang.end(), none);
       const Vec a = p_.positions[k], b = p_.positions[k + 1];
       for (int j = 0; j < H_; ++j) {
         bool any = false;
@@ -199,11 +210,12 @@ class Search {
             if (!std::isfinite(c0)) continue;
             bool flipped = false;
             const int m2 = branches(mo, m, flipped);
-            const double c1 = c0 + mo.ell * inv_v_ + (flipped ? flip_cost_ : 0.0);
+            const double c1 = c0 + mo.ell * inv_v_ + (flipped ? flip_cost_ : junctionCost(cur_ang[idx(j, m)], mo));
             const auto relax = [&](int to) {
               const double c = c1 + marginCost(mo, to);
               if (c < next[idx(j2, to)]) {
                 next[idx(j2, to)] = c;
+                next_ang[idx(j2, to)] = mo.ang;
                 back[(k + 1) * S + idx(j2, to)] = static_cast<std::int32_t>(idx(j, m));
               }
             };
@@ -219,13 +231,14 @@ class Search {
         }
       }
       std::swap(cur, next);
+      std::swap(cur_ang, next_ang);
       bool alive = false;
       for (double v : cur) alive = alive || std::isfinite(v);
       if (!alive) {
         failed_at_ = k + 1;
         return {};
       }
-      if (k + 1 < N && corner(k + 1)) turnInPlace(k + 1, cur, back, S);
+      if (k + 1 < N && corner(k + 1)) turnInPlace(k + 1, cur, back, S, cur_ang);
       if (k % 64 == 0 && late()) {
         timed_out_ = true;
         return {};
@@ -303,6 +316,7 @@ class Search {
     std::array<std::array<bool, 2>, kWheels> fits{};  // within the range (+ hysteresis) on branch bit
     std::array<std::array<double, 2>, kWheels> depth{};  // into the range margin on branch bit, <= 1.5
     int moving = 0;  // mask of the wheels that are not singular
+    std::array<float, kWheels> ang{};  // each wheel's travel direction in the body (NaN: singular)
   };
   // The refinement's margin cost (path_refinement.cpp): margin_weight times the motion's time
   // at v_max times the deepest wheel's depth into the margin, on the branches of `mask`.
@@ -347,6 +361,7 @@ class Search {
       mo.next[i][2] = first;
       const bool singular = u[i].norm() <= 1e-9 * std::max(mo.ell, 1e-12);
       if (!singular) mo.moving |= 1 << i;
+      mo.ang[i] = singular ? std::numeric_limits<float>::quiet_NaN() : static_cast<float>(ang);
       for (int bit = 0; bit < 2; ++bit) {
         const double x = in[static_cast<std::size_t>(bit)];
         const double o_in = out[static_cast<std::size_t>(bit)], o_other = out[static_cast<std::size_t>(1 - bit)];
@@ -525,6 +540,24 @@ class Search {
   int H_ = 144;
   double dh_ = 0.0, lo_ = 0.0, hi_ = 0.0, flip_cost_ = 0.0, turn_cost_ = 0.0, inv_v_ = 1.0;
   double end_turn_ = 0.0;
+  bool jump_on_ = false;
+  double resteer_ = 0.5, rate_ = 1.0, acc_ = 1.0, stop_ = 0.0;
+  using Angles = std::array<float, kWheels>;  // the wheels' directions in the motion into a state
+  // The junction of the motion into a state (its wheels along `in`) with the next one: where
+  // a wheel's direction jumps by more than resteer_angle the reference stops to re-steer (a
+  // stop and the re-steer), else the time the steering rate needs beyond the motion's own.
+  // The state does not hold its incoming motion, so the search charges it for the motion its
+  // cheapest arrival made (a heuristic: the search is no longer exact).
+  double junctionCost(const Angles& in, const Motion& out) const {
+    if (!jump_on_) return 0.0;
+    double jump = 0.0;
+    for (std::size_t i = 0; i < kWheels; ++i) {
+      if (std::isnan(in[i]) || std::isnan(out.ang[i])) continue;
+      jump = std::max(jump, std::abs(wrapToPi(static_cast<double>(out.ang[i]) - static_cast<double>(in[i]))));
+    }
+    if (jump > resteer_) return stop_ + steerTime(jump, rate_, acc_);
+    return std::max(0.0, jump / rate_ - out.ell * inv_v_);
+  }
   std::size_t failed_at_ = 0;
   bool timed_out_ = false;
   std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
@@ -545,7 +578,8 @@ class Search {
 
   // Turning in place at layer k from every state of the layer, both ways while free; the
   // branches are chosen afresh after it (mask unset: the reference starts a new leg).
-  void turnInPlace(std::size_t k, std::vector<double>& cur, std::vector<std::int32_t>& back, std::size_t S) {
+  void turnInPlace(std::size_t k, std::vector<double>& cur, std::vector<std::int32_t>& back, std::size_t S,
+                   std::vector<Angles>& ang) {
     if (turn_of_.empty()) turn_of_.assign(back.size(), 0.0);
     const std::vector<double> before = cur;
     for (int j = 0; j < H_; ++j) {
@@ -564,6 +598,7 @@ class Search {
             cur[to] = c;
             back[k * S + to] = kTurn + static_cast<std::int32_t>(idx(j, m0));
             turn_of_[k * S + to] = dir * s * dh_;
+            ang[to].fill(std::numeric_limits<float>::quiet_NaN());  // it stood: re-steered
           }
         }
       }

@@ -3,6 +3,8 @@
 // rigid-body kinematics (kinematics.md) on the sampled reference, sharing no formula with
 // tracking::ReferenceTrajectory.
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <map>
 #include <random>
 
@@ -116,6 +118,62 @@ TEST(SmoothedReference, RandomRoundedPathsStayWithinTheLimits) {
     const auto ref = tracking::ReferenceTrajectory::fromPath(h.poses, cfg);
     expectWithinLimits(audit(ref, cfg), "random rounded path");
   }
+}
+
+// The heading search charges a junction whose wheel directions jump by more than
+// resteer_angle with the stop and re-steer the reference makes there (heading_profile.hpp).
+// On the warehouse's positions (RRTConnect, deterministic for a seed) the search without the
+// charge let the body's turning rate jump, and the reference stopped at each jump; with it,
+// on the same positions, the profiles are free by brute force and arrive sooner with fewer
+// re-steering stops over the seeds (measured when it was added: 12 -> 7 stops, 116.2 -> 97.2 s
+// over seeds 1-3).
+TEST(SmoothedReference, HeadingSearchChargesTheJumpsWhereTheReferenceStops) {
+  const maps::OccupancyGrid grid = test::projectMap("warehouse");
+  const PathPlanner planner(grid, maps::Footprint::paperRobot());
+  const tracking::TrackerConfig config;
+  double seconds_before = 0.0, seconds_after = 0.0;
+  std::size_t stops_before = 0, stops_after = 0;
+  for (std::uint32_t seed : {1u, 2u, 3u}) {
+    PlanRequest rq;
+    rq.start = {4.0, 3.35, 0.0};
+    rq.goal = {20.0, 10.95, kPi};
+    rq.planner = PlannerType::RRTConnect;  // stopped by its solution, not by time
+    rq.seed = seed;
+    rq.time_budget = 5.0;
+    rq.heading_time = 2.0;
+    const PlanResult r = planner.plan(rq);
+    ASSERT_TRUE(r.solved()) << r.message;
+    HeadingProblem hp;
+    for (const Pose2& q : r.path)
+      if (hp.positions.empty() || (hp.positions.back() - Vec(q.x, q.y)).norm() > 1e-9) hp.positions.emplace_back(q.x, q.y);
+    hp.start_yaw = rq.start.yaw;
+    hp.goal_yaw = rq.goal.yaw;
+    for (const bool charged : {false, true}) {
+      hp.resteer_angle = charged ? config.resteer_angle : std::numeric_limits<double>::infinity();
+      const HeadingProfile prof = chooseHeadings(hp, planner.planningChecker(), planner.motionStep());
+      ASSERT_TRUE(prof.ok) << prof.message;
+      EXPECT_TRUE(test::posesFreeBruteForce(grid, planner.checker().footprint(), prof.poses)) << seed;
+      const auto ref = tracking::ReferenceTrajectory::fromPath(prof.poses, config);
+      (charged ? seconds_after : seconds_before) += ref.duration();
+      (charged ? stops_after : stops_before) += ref.legs().size() - 1;
+    }
+  }
+  EXPECT_LT(stops_after, stops_before);
+  EXPECT_LT(seconds_after, seconds_before);
+  // Bad input: a re-steer angle that is not positive names the field.
+  HeadingProblem bad;
+  bad.positions = {{4.0, 3.35}, {4.05, 3.35}};
+  bad.resteer_angle = 0.0;
+  try {
+    chooseHeadings(bad, planner.planningChecker(), planner.motionStep());
+    ADD_FAILURE() << "resteer_angle 0 accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("resteer_angle"), std::string::npos) << e.what();
+  }
+  bad.resteer_angle = NAN;
+  EXPECT_THROW(chooseHeadings(bad, planner.planningChecker(), planner.motionStep()), std::invalid_argument);
+  std::printf("[ measured ] stops %zu -> %zu, reference %.2f -> %.2f s over seeds 1-3\n", stops_before, stops_after,
+              seconds_before, seconds_after);
 }
 
 }  // namespace

@@ -46,6 +46,11 @@ struct HeadingProblem {
   /// A wheel keeps its drive branch until it is this far outside the steering range (the
   /// reference's rule, tracking::TrackerConfig::flip_hysteresis), rad >= 0.
   double flip_hysteresis = degToRad(3.0);
+  /// Auto: where a wheel's travel direction jumps by more than this between consecutive
+  /// motions the reference stops to re-steer (tracking::TrackerConfig::resteer_angle); the
+  /// search charges such a junction a stop and the re-steer, and a smaller jump the time the
+  /// steering rate needs beyond the motion's own. rad > 0; +inf turns the charge off.
+  double resteer_angle = degToRad(30.0);
   /// Auto: a motion with a wheel within this margin of the steering range's ends costs
   /// margin_weight times its time at v_max times the wheel's depth into the margin (0 at its
   /// inner edge, 1 at the range's end): the tracker needs angle left to correct with (the
@@ -77,7 +82,9 @@ struct HeadingProfile {
 /// plus turning in place (stop, re-steer twice, rotate at v_max of the wheels): at the start,
 /// at the end where the heading grid misses the goal (a goal within half a grid step is met by
 /// a ramp over the last steps), and at corners (positions where the direction turns by more
-/// than 10 deg), plus the range-margin cost (range_margin). Paths of more than about 1000 positions are searched on every 2nd (3rd, ...)
+/// than 10 deg), plus the range-margin cost (range_margin), plus the junction cost (resteer_angle) of the motion
+/// into a state and the one out of it (charged for the state's cheapest arrival: the search is
+/// then exact only without it). Paths of more than about 1000 positions are searched on every 2nd (3rd, ...)
 /// position, the headings between interpolated. Positions farther than r_c + 1.5 cells + spacing from every blocked cell skip
 /// the collision checks (any heading is free there). The chosen headings are then smoothed (moving average) where that stays free.
 /// Every state and every motion between consecutive poses is checked with `checker` at
