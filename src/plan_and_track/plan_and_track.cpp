@@ -45,6 +45,9 @@ Timing timing(const std::vector<Pose2>& path, const tracking::TrackerConfig& con
   }
 }
 
+// planForRobot refines both headings when the other arrives within this factor of the kept.
+constexpr double kBothStarts = 1.25;
+
 double referenceSeconds(const std::vector<Pose2>& path, const tracking::TrackerConfig& config) {
   return timing(path, config).seconds;
 }
@@ -94,6 +97,7 @@ planning::PlanResult planForRobot(const planning::PathPlanner& planner, const pl
   // without its profile the planner's headings keep their flips).
   if (refine) rq.heading_time = refine_share * request.time_budget;
   planning::PlanResult r = planner.plan(rq, cancel);
+  const bool search_rounded = r.corners_smoothed;  // the search's profile's, before any swap
   keepFasterHeadings(r, config, &planner.checker());
   if (!refine || !r.solved() || r.path.size() < 3 || cancel.stop_requested()) return r;
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
@@ -128,7 +132,36 @@ planning::PlanResult planForRobot(const planning::PathPlanner& planner, const pl
     ro.spacing = request.interpolation_spacing;
     ro.cancel = cancel;
     const double t_refine = elapsed();
+    // Where the other headings (the planner's, or the search's when keepFasterHeadings kept
+    // the planner's) arrive within kBothStarts of the kept ones, both are refined, each for
+    // half the time, and the better kept: the refinement's local moves rarely change a
+    // profile's structure, and the slower start can hold the better one (the warehouse: the
+    // search turns in place at the cross aisle's corner, the planner's headings turn the
+    // body while driving and flip once; on the same positions, seeds 1-6, 700 timed
+    // references in all: 176.4 s, against 180.0 s refining the search's profile alone;
+    // docs/planning.md, ninth pass).
+    const Timing kept = timing(r.path, config), other = timing(r.planner_path, config);
+    const bool both = std::isfinite(kept.seconds) && other.seconds <= kBothStarts * kept.seconds;
+    if (both) {
+      ro.time_limit = 0.5 * left;
+      ro.max_evaluations /= 2;
+    }
     RefineResult rr = refinePath(r.path, config, planner.planningChecker(), ro);
+    if (both && !cancel.stop_requested()) {
+      ro.time_limit = request.time_budget - elapsed();
+      RefineResult alt = ro.time_limit > 0.0 ? refinePath(r.planner_path, config, planner.planningChecker(), ro)
+                                             : RefineResult{};
+      // Judged as keepFasterHeadings judges: the sooner reference.
+      if (!alt.path.empty() && timing(alt.path, config).seconds < timing(rr.path, config).seconds) {
+        const bool to_search = r.heading == planning::toString(planning::HeadingMode::Free);
+        std::swap(r.path, r.planner_path);
+        r.corners_smoothed = to_search && search_rounded;
+        r.message += to_search ? "; refined from the heading search's profile too, and kept that"
+                               : "; refined from the planner's headings too, and kept that";
+        rr = std::move(alt);
+        rr.changed = true;  // the path is now the other start's, refined or not
+      }
+    }
     r.refine_time = elapsed() - t_refine;
     if (rr.changed) {
       r.path = std::move(rr.path);

@@ -101,7 +101,9 @@ void keepFasterHeadings(planning::PlanResult& plan, const tracking::TrackerConfi
 /// (omnidirectional): `planner` plans the positions within the first 1 - refine_share of the
 /// budget and its heading search may use the rest (PlanRequest::heading_time),
 /// keepFasterHeadings() picks its profile or the planner's headings, and refinePath()
-/// (path_refinement.hpp) improves that one against the timed reference for `config` until the
+/// (path_refinement.hpp) improves that one (both, each for half the time, the sooner
+/// reference kept, when the other arrives within 1.25 times the kept one's time; the message
+/// then says so when the other won) against the timed reference for `config` until the
 /// budget ends (or 3000 timed references: then the same path for a seed
 /// and a deterministic planner), every change re-checked with planner.planningChecker();
 /// PlanResult::refine_time says how long. Before the refinement it also plans with heading
