@@ -21,3 +21,11 @@ target_link_libraries(fourws-bench-map-scale PRIVATE fourws::planning benchmark:
 add_executable(fourws-motion-breakdown motion_breakdown.cpp)
 target_compile_definitions(fourws-motion-breakdown PRIVATE FOURWS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(fourws-motion-breakdown PRIVATE fourws::plan_and_track fourws_warnings)
+
+# fourws-heading-starts: the heading search's junction charge and planForRobot's two
+# refinement starts, on the same positions with a fixed number of timed references.
+add_executable(fourws-heading-starts heading_starts.cpp)
+target_compile_definitions(fourws-heading-starts PRIVATE
+  FOURWS_SHARED_MAPS_DIR="${PROJECT_SOURCE_DIR}/../shared/maps"
+  FOURWS_PROJECT_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps")
+target_link_libraries(fourws-heading-starts PRIVATE fourws::plan_and_track fourws_warnings)
