@@ -9,6 +9,8 @@ tracking::PoseEstimatorOptions estimatorFor(const sim::SensorOptions& sensors) {
   const bool noisy = sensors.pose_noise_xy > 0.0 || sensors.pose_noise_yaw > 0.0;
   o.fix_gain = noisy ? kNoisyFixGain : 1.0;
   o.history_steps = 32;  // enough odometry for the latency (fixes come every control step)
+  // Learning the cornering drift needs fixes that differ from odometry; exact fixes need none.
+  o.slip_time_constant = noisy ? kNoisySlipTimeConstant : 0.0;
   return o;
 }
 

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <string>
 
@@ -109,6 +110,71 @@ TEST(PoseEstimator, OdometryCarriesTheEstimateBetweenFixes) {
   EXPECT_NEAR(est.pose().y, truth.y, 1e-9);
 }
 
+// The body of a steady turn at twist `tw` that also drifts outwards at k v^2 |omega| (the
+// tyres' slip, which wheel odometry does not see), with fixes `lag` steps late and noisy.
+struct SlipRun {
+  double rms_error = 0.0;  ///< m, of the estimated position over the last half
+  double bias = 0.0;       ///< m, the mean error along the body's y axis over the last half
+  double gain = 0.0;       ///< the estimator's learnt drift gain at the end
+};
+SlipRun runSlippingTurn(const Twist& tw, double k_true, double tau, std::uint64_t seed) {
+  const double v = std::hypot(tw.vx, tw.vy), w = tw.omega * v;
+  const Twist truth_tw{tw.vx + k_true * w * tw.vy, tw.vy - k_true * w * tw.vx, tw.omega};
+  PoseEstimator est(kGeom, {.fix_gain = 0.1, .slip_time_constant = tau});
+  fourws::sim::Random rng(seed);
+  PerWheel<double> d{}, V{};
+  wheelsOf(tw, d, V);
+  const int n = 3000, lag = 1;
+  double sum2 = 0.0, sum_y = 0.0;
+  for (int k = 0; k < n; ++k) {
+    const int j = std::max(0, k - lag);
+    Pose2 fix = fourws::integrate(kStart, truth_tw, j * kDt);
+    fix.x += 0.003 * rng.normal();
+    fix.y += 0.003 * rng.normal();
+    const Pose2& p = est.update(k * kDt, d, V, &fix, j * kDt);
+    const Pose2 truth = fourws::integrate(kStart, truth_tw, k * kDt);
+    if (k < n / 2) continue;
+    const double ex = p.x - truth.x, ey = p.y - truth.y;
+    sum2 += ex * ex + ey * ey;
+    sum_y += -std::sin(truth.yaw) * ex + std::cos(truth.yaw) * ey;
+  }
+  return {std::sqrt(sum2 / (n - n / 2)), sum_y / (n - n / 2), est.slipGain()};
+}
+
+// A steady 1 m turn at 0.8 m/s drifting outwards at 4 mm/s: without the drift model the
+// estimate lags the drift by about 1 / fix_gain fixes (an offset inwards, to the body's left);
+// with it the gain is learnt and the offset goes. Seeded noise, several seeds.
+TEST(PoseEstimator, SlipModelLearnsTheOutwardDriftOfATurn) {
+  const Twist tw{0.8, 0.0, 0.8};
+  const double k_true = 0.004 / (0.8 * 0.8 * 0.8);
+  for (std::uint64_t seed : {1, 2, 3}) {
+    const SlipRun off = runSlippingTurn(tw, k_true, 0.0, seed);
+    const SlipRun on = runSlippingTurn(tw, k_true, 2.0, seed);
+    EXPECT_EQ(off.gain, 0.0);
+    EXPECT_NEAR(on.gain, k_true, 0.25 * k_true) << seed;
+    EXPECT_GT(off.bias, 0.0005) << seed;
+    EXPECT_LT(std::abs(on.bias), 0.25 * off.bias) << seed << ": " << on.bias << " vs " << off.bias;
+    EXPECT_LT(on.rms_error, 0.85 * off.rms_error) << seed;
+  }
+  // Crabbing through the turn (travel direction 0.6 rad off the body's x): the drift is
+  // outwards of the travel direction, not of the body.
+  const Twist crab{0.8 * std::cos(0.6), 0.8 * std::sin(0.6), 0.8};
+  EXPECT_NEAR(runSlippingTurn(crab, k_true, 2.0, 4).gain, k_true, 0.25 * k_true);
+}
+
+// Without slip the gain learnt from noisy fixes stays small and costs the estimate little;
+// on a straight line (v^2 omega = 0) nothing is learnt at all.
+TEST(PoseEstimator, SlipModelLearnsNothingWhereThereIsNoSlip) {
+  const Twist tw{0.8, 0.0, 0.8};
+  for (std::uint64_t seed : {1, 2, 3}) {
+    const SlipRun off = runSlippingTurn(tw, 0.0, 0.0, seed);
+    const SlipRun on = runSlippingTurn(tw, 0.0, 2.0, seed);
+    EXPECT_LT(std::abs(on.gain), 0.001) << seed;
+    EXPECT_LT(on.rms_error, 1.1 * off.rms_error) << seed;
+  }
+  EXPECT_EQ(runSlippingTurn({0.8, 0.1, 0.0}, 0.0, 2.0, 1).gain, 0.0);
+}
+
 TEST(PoseEstimator, BadInputIsIgnoredAndOptionsNameTheField) {
   PoseEstimator est(kGeom, {.fix_gain = 0.5, .history_steps = 4});
   PerWheel<double> d{}, V{};
@@ -136,6 +202,11 @@ TEST(PoseEstimator, BadInputIsIgnoredAndOptionsNameTheField) {
   EXPECT_NE(invalidMessage([] { PoseEstimator e(kGeom, {.history_steps = 1}); })
                 .find("history_steps"),
             std::string::npos);
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  for (double tau : {-1.0, kNaN, std::numeric_limits<double>::infinity()})
+    EXPECT_NE(invalidMessage([tau] { PoseEstimator e(kGeom, {.slip_time_constant = tau}); })
+                  .find("slip_time_constant"),
+              std::string::npos);
 }
 
 }  // namespace

@@ -17,9 +17,13 @@ namespace fourws::eval {
 
 /// The gain of estimatorFor for noisy fixes (docs/plant.md "Sensors": how it was chosen).
 inline constexpr double kNoisyFixGain = 0.1;
+/// The estimator's cornering drift model for noisy fixes: its learning time constant, s
+/// (docs/plant.md "Sensors", docs/metrics.md "Cornering slip": how it was chosen).
+inline constexpr double kNoisySlipTimeConstant = 2.0;
 
 /// The estimator a run uses with `sensors` unless told otherwise: every fix taken as it is
-/// (fix_gain 1) when the fixes carry no noise, else fix_gain kNoisyFixGain.
+/// (fix_gain 1, no drift model) when the fixes carry no noise, else fix_gain kNoisyFixGain and
+/// the drift model learning with kNoisySlipTimeConstant.
 tracking::PoseEstimatorOptions estimatorFor(const sim::SensorOptions& sensors);
 
 class MeasuredRobot {

@@ -8,6 +8,10 @@
 /// odometry recorded since (exact SE(2) arcs). fix_gain = 1 takes every fix as the truth
 /// (the fix brought forward by odometry); smaller gains average the fix noise over about
 /// 1 / fix_gain fixes and let odometry carry the short-term motion (a complementary filter).
+/// In a turn the tyres slip outwards at a speed odometry cannot see (the slip angle grows with
+/// the lateral acceleration v omega, so the drift speed with v^2 omega): with
+/// `slip_time_constant` > 0 the estimator adds a drift k v^2 omega outwards of the odometry's
+/// travel direction and learns the one gain k from the fixes (docs/plant.md "Sensors").
 /// What a robot runs in front of Tracker::step; the closed loop (eval::runTracking) runs it on
 /// the simulated sensors.
 /// @code
@@ -32,6 +36,9 @@ struct PoseEstimatorOptions {
   double fix_gain = 1.0;
   /// >= 2: control steps of odometry kept; a fix older than that is ignored (counted).
   int history_steps = 32;
+  /// s, >= 0: how fast the cornering drift's gain is learnt from the fixes (a normalised
+  /// gradient step per fix, about an integrator with this time constant); 0: no drift model.
+  double slip_time_constant = 0.0;
   /// @throws std::invalid_argument naming the field and value.
   void validate() const;
 };
@@ -56,15 +63,22 @@ class PoseEstimator {
   bool initialised() const { return initialised_; }
   /// Fixes ignored because they were older than the history (or not finite).
   long ignoredFixes() const { return ignored_; }
+  /// The learnt drift gain k (s^2/m): the drift speed is k v^2 |omega|, outwards.
+  double slipGain() const { return slip_gain_; }
   const PoseEstimatorOptions& options() const { return options_; }
 
  private:
   struct Entry {
     double t;
     Pose2 pose;   ///< the estimate at t
-    Twist twist;  ///< odometry held over [t, the next entry's t]
+    Twist twist;  ///< odometry held over [t, the next entry's t], with the drift
+    double ux, uy;  ///< the drift per unit gain over that interval (body frame, m/s per s^2/m)
+    double sx, sy;  ///< d(estimate at t)/d(gain), world frame (m per s^2/m)
+    bool steady;    ///< the turn's v^2 omega near its recent mean (learning only then)
   };
   void applyFix(const Pose2& fix, double fix_t);
+  /// Recomputes history_[k]'s pose and drift sensitivity from history_[k - 1]'s (k >= 1).
+  void carry(std::size_t k);
 
   RobotGeometry geom_;
   PoseEstimatorOptions options_;
@@ -72,6 +86,9 @@ class PoseEstimator {
   Pose2 pose_;
   bool initialised_ = false;
   long ignored_ = 0;
+  double slip_gain_ = 0.0;
+  double last_learn_t_ = 0.0;
+  double phi_mean_ = 0.0;  ///< v^2 omega of the odometry, its mean over about kSteadyWindow
 };
 
 }  // namespace fourws::tracking
