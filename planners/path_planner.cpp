@@ -58,6 +58,10 @@ void validate(const PlanRequest& r) {
     os << "interpolation_spacing = " << r.interpolation_spacing << ": must be finite and > 0 (m)";
   } else if (r.heading_time && !(std::isfinite(*r.heading_time) && *r.heading_time >= 0.0 && *r.heading_time < r.time_budget)) {
     os << "heading_time = " << *r.heading_time << ": must be finite, >= 0 and < time_budget = " << r.time_budget << " (s)";
+  } else if (!std::isfinite(r.flip_hysteresis) || r.flip_hysteresis < 0.0) {
+    os << "flip_hysteresis = " << r.flip_hysteresis << ": must be finite and >= 0 (rad)";
+  } else if (!(r.resteer_angle > 0.0)) {
+    os << "resteer_angle = " << r.resteer_angle << ": must be > 0 (rad; +inf: no junction cost)";
   }
   if (!os.str().empty()) throw std::invalid_argument(os.str());
 }
@@ -105,6 +109,8 @@ bool applyHeadings(const PlanRequest& rq, const maps::FootprintChecker& planning
   hp.mode = rq.heading;
   hp.geometry = rq.geometry;
   hp.limits = rq.limits;
+  hp.flip_hysteresis = rq.flip_hysteresis;
+  hp.resteer_angle = rq.resteer_angle;
   hp.spacing = rq.interpolation_spacing;
   CornerSmoothingOptions corners;
   corners.spacing = rq.interpolation_spacing;

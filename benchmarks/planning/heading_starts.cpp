@@ -81,6 +81,8 @@ int main(int argc, char** argv) {
       rq.heading_time = 0.5;
       rq.geometry = robot.geometry;
       rq.limits = robot.limits;
+      rq.flip_hysteresis = config.flip_hysteresis;
+      rq.resteer_angle = config.resteer_angle;
       const planning::PlanResult r = planner.plan(rq);
       if (!r.solved() || r.planner_path.empty()) {
         std::printf("%-17s %4d no search profile: %s\n", sc.name.c_str(), seed, r.message.c_str());
@@ -94,6 +96,7 @@ int main(int argc, char** argv) {
       hp.goal_yaw = sc.goal.yaw;
       hp.geometry = robot.geometry;
       hp.limits = robot.limits;
+      hp.flip_hysteresis = config.flip_hysteresis;
       hp.resteer_angle = std::numeric_limits<double>::infinity();
       const planning::HeadingProfile plain = planning::chooseHeadings(hp, planner.planningChecker(), planner.motionStep());
       hp.resteer_angle = config.resteer_angle;

@@ -97,6 +97,8 @@ int main(int argc, char** argv) {
     rq.goal = sc.goal;
     rq.geometry = robot.geometry;
     rq.limits = robot.limits;
+    rq.flip_hysteresis = robot.trackerConfig().flip_hysteresis;
+    rq.resteer_angle = robot.trackerConfig().resteer_angle;
     const auto lb = maps::pathLowerBound(planner.checker(), {sc.start.x, sc.start.y}, {sc.goal.x, sc.goal.y});
     const double ideal = lb.length / robot.limits.v_max;
     const planning::PlanResult r = planner.plan(rq);
@@ -135,6 +137,8 @@ int main(int argc, char** argv) {
       hp.mode = rq.heading == planning::HeadingMode::Free ? planning::HeadingMode::Auto : rq.heading;
       hp.geometry = robot.geometry;
       hp.limits = robot.limits;
+      hp.flip_hysteresis = rq.flip_hysteresis;
+      hp.resteer_angle = rq.resteer_angle;
       planning::CornerSmoothingOptions co;
       const auto t0 = std::chrono::steady_clock::now();
       const std::clock_t c0 = std::clock();

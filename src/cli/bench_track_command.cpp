@@ -95,6 +95,8 @@ std::vector<eval::SuitePath> plannedSuite(const BenchArgs& a, const RobotConfig&
     rq.compute_clearance = false;
     rq.geometry = robot.geometry;
     rq.limits = robot.limits;
+    rq.flip_hysteresis = robot.trackerConfig().flip_hysteresis;
+    rq.resteer_angle = robot.trackerConfig().resteer_angle;
     planning::PlanResult res = planner.plan(rq);
     keepFasterHeadings(res, robot.trackerConfig());  // the path fourws plan would write
     if (!res.solved()) {

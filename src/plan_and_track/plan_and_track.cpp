@@ -91,7 +91,11 @@ planning::PlanResult planForRobot(const planning::PathPlanner& planner, const pl
   const bool refine = request.heading == planning::HeadingMode::Auto &&
                       request.motion == planning::MotionModel::Omnidirectional && refine_share > 0.0;
   const auto t0 = std::chrono::steady_clock::now();
-  planning::PlanRequest rq = request;
+  // The heading search plans for the reference's rules of this robot (junction stops, flips).
+  planning::PlanRequest for_config = request;
+  for_config.flip_hysteresis = config.flip_hysteresis;
+  for_config.resteer_angle = config.resteer_angle;
+  planning::PlanRequest rq = for_config;
   // The planner plans for the first 1 - refine_share of the budget; the heading search may
   // use the rest, and the refinement gets what the search leaves (the search matters more:
   // without its profile the planner's headings keep their flips).
@@ -110,7 +114,7 @@ planning::PlanResult planForRobot(const planning::PathPlanner& planner, const pl
   std::optional<planning::PlanResult> held;
   double held_time = 0.0;
   {
-    planning::PlanRequest hq = request;
+    planning::PlanRequest hq = for_config;
     hq.heading = planning::HeadingMode::Fixed;
     hq.held_fallback = false;  // the planner's positions were planned above already
     hq.heading_time.reset();

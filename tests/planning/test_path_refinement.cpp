@@ -25,7 +25,7 @@ std::vector<Pose2> warehousePlan(const planning::PathPlanner& planner) {
   rq.goal = {20.0, 10.95, kPi};
   rq.planner = planning::PlannerType::RRTConnect;
   rq.heading = planning::HeadingMode::Free;
-  rq.seed = 3;
+  rq.seed = 8;  // a plan where each rule alone changes the search's profile
   rq.time_budget = 10.0;
   const planning::PlanResult r = planner.plan(rq);
   EXPECT_TRUE(r.solved()) << r.message;
@@ -282,6 +282,50 @@ TEST(PathRefinement, PlanForRobotRefinesOnlyAuto) {
   EXPECT_EQ(f.refine_time, 0.0);
   EXPECT_EQ(f.heading, "free");
   EXPECT_THROW(planForRobot(planner, rq, cfg, {}, 1.5), std::invalid_argument);
+}
+
+// planForRobot plans the headings for the reference rules of its TrackerConfig (junction
+// stops above resteer_angle, flip_hysteresis), not PlanRequest's defaults: a robot file's
+// tracker section reaches the heading search. RRTConnect and no refinement: deterministic.
+TEST(PathRefinement, PlanForRobotPlansHeadingsForItsTrackerConfig) {
+  const maps::OccupancyGrid grid = planning::test::projectMap("warehouse");
+  const planning::PathPlanner planner(grid, maps::Footprint::paperRobot());
+  planning::PlanRequest rq;
+  rq.start = {4.0, 3.35, 0.0};
+  rq.goal = {20.0, 10.95, kPi};
+  rq.planner = planning::PlannerType::RRTConnect;  // stopped by its solution, not by time
+  rq.time_budget = 10.0;
+  rq.seed = 8;  // a plan where each rule alone changes the search's profile
+  const auto sameHeadings = [](const planning::PlanResult& a, const planning::PlanResult& b) {
+    if (a.path.size() != b.path.size()) return false;
+    for (std::size_t i = 0; i < a.path.size(); ++i)
+      if (a.path[i].x != b.path[i].x || a.path[i].yaw != b.path[i].yaw) return false;
+    return true;
+  };
+  // Each rule alone changes the search's profile on this plan.
+  const planning::PlanResult defaults = planner.plan(rq);
+  planning::PlanRequest q = rq;
+  q.resteer_angle = kPi;  // no junction is a stop
+  const planning::PlanResult uncharged = planner.plan(q);
+  q = rq;
+  q.flip_hysteresis = degToRad(8.0);
+  const planning::PlanResult hysteresis = planner.plan(q);
+  ASSERT_TRUE(defaults.solved() && uncharged.solved() && hysteresis.solved()) << defaults.message;
+  ASSERT_EQ(defaults.heading, "auto");
+  EXPECT_FALSE(sameHeadings(defaults, uncharged)) << "resteer_angle did not reach the search";
+  EXPECT_FALSE(sameHeadings(defaults, hysteresis)) << "flip_hysteresis did not reach the search";
+  // planForRobot takes both from its config: as plan() with them, then keepFasterHeadings.
+  tracking::TrackerConfig cfg;
+  cfg.resteer_angle = kPi;
+  cfg.flip_hysteresis = degToRad(8.0);
+  q.resteer_angle = cfg.resteer_angle;
+  planning::PlanResult direct = planner.plan(q);
+  keepFasterHeadings(direct, cfg, &planner.checker());
+  const planning::PlanResult viaConfig = planForRobot(planner, rq, cfg, {}, 0.0);
+  ASSERT_TRUE(viaConfig.solved() && direct.solved()) << viaConfig.message;
+  EXPECT_TRUE(sameHeadings(viaConfig, direct));
+  const planning::PlanResult viaDefaults = planForRobot(planner, rq, tracking::TrackerConfig{}, {}, 0.0);
+  EXPECT_FALSE(sameHeadings(viaConfig, viaDefaults)) << "the config's rules made no difference";
 }
 
 // planForRobot (heading auto) also makes heading fixed's plan, the body held at the start's

@@ -108,6 +108,16 @@ TEST(PlannerOutcomes, MalformedRequestsThrowNamingTheField) {
     r.heading_time = bad;
     EXPECT_NE(msg(r).find("heading_time"), std::string::npos) << bad;
   }
+  for (double bad : {-0.1, std::nan(""), std::numeric_limits<double>::infinity()}) {
+    r = base;
+    r.flip_hysteresis = bad;
+    EXPECT_NE(msg(r).find("flip_hysteresis"), std::string::npos) << bad;
+  }
+  for (double bad : {0.0, -1.0, std::nan("")}) {
+    r = base;
+    r.resteer_angle = bad;
+    EXPECT_NE(msg(r).find("resteer_angle"), std::string::npos) << bad;
+  }
 }
 
 TEST(PlannerOutcomes, OmplPrintsNothing) {

@@ -70,6 +70,13 @@ struct PlanRequest {
   /// The robot whose wheels the heading profile is chosen for (its cost model and branches).
   RobotGeometry geometry = RobotGeometry::paper();
   RobotLimits limits{};
+  /// The timed reference's rules the heading search plans for (HeadingProblem's fields of the
+  /// same names; tracking::TrackerConfig's defaults): a wheel keeps its drive branch until it
+  /// is flip_hysteresis outside the steering range (rad, finite, >= 0), and a junction where a
+  /// wheel's travel direction jumps by more than resteer_angle is a re-steering stop (rad,
+  /// > 0; +inf: no junction cost). fourws::planForRobot sets both from its TrackerConfig.
+  double flip_hysteresis = degToRad(3.0);
+  double resteer_angle = degToRad(30.0);
 };
 
 /// Plans collision-free paths for a footprint on one map.
