@@ -62,6 +62,10 @@ void validate(const PlanRequest& r) {
     os << "flip_hysteresis = " << r.flip_hysteresis << ": must be finite and >= 0 (rad)";
   } else if (!(r.resteer_angle > 0.0)) {
     os << "resteer_angle = " << r.resteer_angle << ": must be > 0 (rad; +inf: no junction cost)";
+  } else if (r.work && r.work->planner_polls < 1) {
+    os << "work.planner_polls = " << r.work->planner_polls << ": must be >= 1";
+  } else if (r.work && r.work->refine_evaluations < 0) {
+    os << "work.refine_evaluations = " << r.work->refine_evaluations << ": must be >= 0";
   }
   if (!os.str().empty()) throw std::invalid_argument(os.str());
 }
@@ -210,6 +214,9 @@ PlanResult PathPlanner::plan(const PlanRequest& original, std::stop_token cancel
     result.status = st;
     result.message = std::move(msg);
     result.total_time = secondsSince(t_start);
+    // Every stage checks the guard as time since t_start >= time_budget: none tripped it
+    // when the call ended before that.
+    result.repeatable = request.work.has_value() && result.total_time < request.time_budget;
     return result;
   };
   const auto cancelled = [&] {
@@ -293,17 +300,20 @@ PlanResult PathPlanner::plan(const PlanRequest& original, std::stop_token cancel
     const bool new_headings = request.motion == MotionModel::Omnidirectional && request.heading != HeadingMode::Free;
     const double heading_reserve =
         new_headings ? request.heading_time.value_or(std::min(0.1 * request.time_budget, 0.15)) : 0.0;
-    double budget = request.time_budget - heading_reserve;
+    const bool counted = request.work.has_value();
+    // Counted work: the budget is the guard of every stage, and the heading stage's share is
+    // not reserved.
+    double budget = counted ? request.time_budget : request.time_budget - heading_reserve;
     const double reserve = request.simplify ? std::clamp(0.1 * budget, 0.01, 0.5) : 0.0;
     const Clock::time_point t_solve = Clock::now();
     const double t_setup = secondsSince(t_start);
-    double plan_until = budget - reserve - t_setup;
+    double plan_until = counted ? request.time_budget - t_setup : budget - reserve - t_setup;
     double& first = result.first_solution_time;
     // The heading search takes about kHeadingSecondsPerPose per output pose: once the first
     // exact path is known, the planner stops early enough to leave that much (at most 80 % of
     // the budget) when it is more than heading_reserve, but not before its first path nor
     // before half of its own time (the rest keeps shortening the path).
-    bool sized = !new_headings;
+    bool sized = !new_headings || counted;
     const auto sizeHeadingStage = [&] {
       sized = true;
       const auto* path = pdef->getSolutionPath() ? pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>() : nullptr;
@@ -330,7 +340,10 @@ PlanResult PathPlanner::plan(const PlanRequest& original, std::stop_token cancel
         [&](const ompl::base::Planner*, const std::vector<const ompl::base::State*>&, const ompl::base::Cost&) {
           if (std::isnan(first)) first = secondsSince(t_solve);
         });
+    long& polls = result.planner_polls;
     const ompl::base::PlannerTerminationCondition ptc([&]() {
+      ++polls;
+      if (counted && polls > request.work->planner_polls) return true;
       const double t = secondsSince(t_solve);
       if (std::isnan(first)) {
         if (pdef->hasExactSolution() || (best_cost && std::isfinite(std::strtod(best_cost().c_str(), nullptr)))) first = t;
@@ -346,7 +359,11 @@ PlanResult PathPlanner::plan(const PlanRequest& original, std::stop_token cancel
     if (status != ompl::base::PlannerStatus::EXACT_SOLUTION && status != ompl::base::PlannerStatus::APPROXIMATE_SOLUTION) {
       std::ostringstream os;
       if (status == ompl::base::PlannerStatus::TIMEOUT || status == ompl::base::PlannerStatus::UNKNOWN) {
-        os << "no path found by " << result.planner << " within " << request.time_budget << " s";
+        os << "no path found by " << result.planner << " within ";
+        if (counted && polls > request.work->planner_polls)
+          os << request.work->planner_polls << " polls (work.planner_polls)";
+        else
+          os << request.time_budget << " s";
         return finish(PlanStatus::NoPath, os.str());
       }
       os << result.planner << " failed: " << status.asString();

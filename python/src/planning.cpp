@@ -44,11 +44,34 @@ PyPlanner makePlanner(const py::object& map_yaml, const py::object& robot) {
   return p;
 }
 
+// work: None (the clock), True (PlanWork's counts) or (planner_polls, refine_evaluations).
+std::optional<planning::PlanWork> workArg(const py::object& work) {
+  if (work.is_none()) return std::nullopt;
+  if (py::isinstance<py::bool_>(work)) {
+    if (work.cast<bool>()) return planning::PlanWork{};
+    return std::nullopt;
+  }
+  const auto bad = [&] {
+    return std::invalid_argument("work = " + std::string(py::str(work)) +
+                                 ": expected None, True or (planner_polls >= 1, refine_evaluations >= 0)");
+  };
+  if (!py::isinstance<py::sequence>(work) || py::len(work) != 2) throw bad();
+  const py::sequence s = work.cast<py::sequence>();
+  if (!py::isinstance<py::int_>(s[0]) || !py::isinstance<py::int_>(s[1])) throw bad();
+  const long long polls = s[0].cast<long long>(), evals = s[1].cast<long long>();
+  if (polls < 1 || evals < 0 || evals > 1'000'000'000) throw bad();
+  return planning::PlanWork{static_cast<long>(polls), static_cast<int>(evals)};
+}
+
 PlanOutcome planOn(const PyPlanner& p, const py::object& start, const py::object& goal,
-                   double time, const std::optional<std::string>& planner, long long seed) {
+                   std::optional<double> time_arg, const std::optional<std::string>& planner, long long seed,
+                   const py::object& work) {
   planning::PlanRequest rq;
   rq.start = poseArg(start, "start");
   rq.goal = poseArg(goal, "goal");
+  rq.work = workArg(work);
+  // With counted work the time is only the guard: 10 s unless given (as `fourws plan`).
+  const double time = time_arg.value_or(rq.work ? 10.0 : 1.0);
   if (!std::isfinite(time) || !(time > 0.0))
     throw std::invalid_argument("time = " + std::string(py::str(py::float_(time))) +
                                 ": must be finite and > 0 s");
@@ -67,9 +90,9 @@ PlanOutcome planOn(const PyPlanner& p, const py::object& start, const py::object
 }
 
 PlanOutcome plan(const py::object& map_yaml, const py::object& start, const py::object& goal,
-                 double time, const std::optional<std::string>& planner, const py::object& robot,
-                 long long seed) {
-  return planOn(makePlanner(map_yaml, robot), start, goal, time, planner, seed);
+                 std::optional<double> time, const std::optional<std::string>& planner, const py::object& robot,
+                 long long seed, const py::object& work) {
+  return planOn(makePlanner(map_yaml, robot), start, goal, time, planner, seed, work);
 }
 
 }  // namespace
@@ -105,6 +128,14 @@ The outcome of plan(): a value, never an exception. `ok` is True for an exact pa
                              [](const PlanOutcome& p) { return p.result.first_solution_time; })
       .def_property_readonly("solve_time", [](const PlanOutcome& p) { return p.result.solve_time; })
       .def_property_readonly("total_time", [](const PlanOutcome& p) { return p.result.total_time; })
+      .def_property_readonly("repeatable", [](const PlanOutcome& p) { return p.result.repeatable; },
+                             "planned by counted work (work=...) and ended before the guard: the "
+                             "same path for the same arguments however busy the machine")
+      .def_property_readonly("planner_polls", [](const PlanOutcome& p) { return p.result.planner_polls; },
+                             "polls of the planner's termination condition (its work)")
+      .def_property_readonly("refine_evaluations",
+                             [](const PlanOutcome& p) { return p.result.refine_evaluations; },
+                             "timed references the refinement built")
       .def("__bool__", [](const PlanOutcome& p) { return p.result.solved(); })
       .def("__repr__", [](const PlanOutcome& p) {
         return "PlanResult(status='" + std::string(planning::toString(p.result.status)) +
@@ -121,16 +152,22 @@ map at every call).
 )doc")
       .def(py::init(&makePlanner), "map_yaml"_a, "robot"_a = py::none(),
            "Raises ValueError naming the map file, or the robot file and key.")
-      .def("plan", &planOn, "start"_a, "goal"_a, "time"_a = 1.0, "planner"_a = py::none(),
-           "seed"_a = 1, "As fourws.plan() on this map and robot.")
+      .def("plan", &planOn, "start"_a, "goal"_a, "time"_a = py::none(), "planner"_a = py::none(),
+           "seed"_a = 1, "work"_a = py::none(), "As fourws.plan() on this map and robot.")
       .def_property_readonly("footprint", [](const PyPlanner& p) {
         return py::make_tuple(p.footprint.length(), p.footprint.width(), p.footprint.margin());
       });
 
-  m.def("plan", &plan, "map_yaml"_a, "start"_a, "goal"_a, "time"_a = 1.0,
-        "planner"_a = py::none(), "robot"_a = py::none(), "seed"_a = 1, R"doc(
+  m.def("plan", &plan, "map_yaml"_a, "start"_a, "goal"_a, "time"_a = py::none(),
+        "planner"_a = py::none(), "robot"_a = py::none(), "seed"_a = 1, "work"_a = py::none(), R"doc(
 Plans a collision-free path of the robot's footprint from start to goal (x, y, yaw) on a
-map_server map (YAML + PGM) with OMPL, within `time` seconds.
+map_server map (YAML + PGM) with OMPL, within `time` seconds (default 1).
+
+work: None (stop by the clock), True (the library's counts: 50000 planner polls, 1000
+refinement references) or (planner_polls, refine_evaluations): stop by counted work, so that
+the same arguments give the same path however busy the machine; `time` is then only the guard
+(default 10) and PlanResult.repeatable says whether the guard left it alone
+(docs/planning.md, "Repeatable planning").
 
 planner: None (RRTConnectRestarts, docs/planning.md) or an OMPL planner name ('RRTConnect',
 'RRTstar', 'InformedRRTstar', 'PRMstar', 'LazyPRMstar', 'AITstar', 'BITstar').

@@ -21,6 +21,7 @@
 #include "fourws/maps/scenarios.hpp"
 #include "fourws/plan_and_track/plan_and_track.hpp"
 #include "fourws/saturation.hpp"
+#include "planning_cli.hpp"
 #include "plant_options.hpp"
 #include "progress_line.hpp"
 #include "run_folder.hpp"
@@ -40,6 +41,8 @@ struct DemoArgs {
   std::string tracker = "ipopt";
   std::string planner = planning::toString(planning::PlanRequest{}.planner);  // the library default
   double time = 1.0;
+  bool time_given = false, clock = false;
+  std::string work;  // --work POLLS,EVALS
   std::uint32_t seed = 1;
   bool quiet = false, no_plot = false, no_animation = false;
   PlantArgs plant;
@@ -103,7 +106,10 @@ int runDemo(const DemoArgs& a) {
   rq.plan.start = sc->start;
   rq.plan.goal = sc->goal;
   rq.plan.planner = planning::parsePlannerType(a.planner);
-  rq.plan.time_budget = a.time;
+  // Repeatable by default: the report's figures are a command anyone can rerun.
+  if (a.clock && !a.work.empty()) throw std::invalid_argument("--work and --clock: give one of them");
+  if (!a.clock) rq.plan.work = planWorkFromArgs(true, a.work);
+  rq.plan.time_budget = planningBudget(a.time_given, a.time, rq.plan.work.has_value());
   rq.plan.seed = a.seed;
   rq.tracker = tracking::parseTrackerKind(a.tracker);
   rq.sim_seed = a.seed;
@@ -141,6 +147,11 @@ int runDemo(const DemoArgs& a) {
                      {"heading", r.plan.heading},
                      {"corners_smoothed", r.plan.corners_smoothed},
                      {"heading_time", r.plan.heading_time},
+                     {"refine_time", r.plan.refine_time},
+                     {"planner_polls", r.plan.planner_polls},
+                     {"refine_evaluations", r.plan.refine_evaluations},
+                     {"repeatable", r.plan.repeatable},
+                     {"time_budget", rq.plan.time_budget},
                      {"lower_bound", lb.connected ? lb.length : 0.0},
                      {"states", r.plan.path.size()},
                      {"footprint",
@@ -195,8 +206,12 @@ int runDemo(const DemoArgs& a) {
      << "deg) to (" << sc->goal.x << ", " << sc->goal.y << ", "
      << fixed(radToDeg(sc->goal.yaw), 1) << "deg).\n\n"
      << "**Outcome: " << toString(r.status) << "**" << (r.message.empty() ? "" : " — " + r.message)
-     << "\n\n## Plan (" << r.plan.planner << ", seed " << a.seed << ", budget " << a.time
-     << " s)\n\n"
+     << "\n\n## Plan (" << r.plan.planner << ", seed " << a.seed << ", "
+     << (rq.plan.work ? "work " + std::to_string(rq.plan.work->planner_polls) + " polls and " +
+                            std::to_string(rq.plan.work->refine_evaluations) + " references, guard "
+                      : "budget ")
+     << rq.plan.time_budget << " s" << (rq.plan.work && !r.plan.repeatable ? ", the guard ended it: not repeatable" : "")
+     << ")\n\n"
      << "| status | first solution | total | length (lower bound) | min clearance | poses | headings | corners |\n|---|---|---|---|---|---|---|---|\n"
      << "| " << planning::toString(r.plan.status) << " | "
      << fixed(r.plan.first_solution_time * 1e3, 1) << " ms | " << fixed(r.plan.total_time * 1e3, 1)
@@ -266,7 +281,8 @@ int runDemo(const DemoArgs& a) {
               << sc->map_yaml.filename().string() << ")\n"
               << "  plan:  " << planning::toString(r.plan.status) << ", " << r.plan.planner
               << ", " << fixed(r.plan.length, 2) << " m in " << fixed(r.plan.total_time * 1e3, 0)
-              << " ms, min clearance " << fixed(r.plan.min_clearance * 100, 1) << " cm\n";
+              << " ms" << (r.plan.repeatable ? " (repeatable)" : rq.plan.work ? " (the guard ended it)" : "")
+              << ", min clearance " << fixed(r.plan.min_clearance * 100, 1) << " cm\n";
     if (r.reference)
       std::cout << "  track: " << a.tracker << " on " << a.plant.plant << ", "
                 << (m.finished ? "finished" : "NOT finished")
@@ -297,7 +313,15 @@ void addDemoCommand(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"ipopt", "nlopt", "direct", "swerve"}))
       ->capture_default_str();
   sub->add_option("--planner", a->planner, "OMPL planner name")->capture_default_str();
-  sub->add_option("--time", a->time, "planning budget, s")->capture_default_str();
+  CLI::Option* time = sub->add_option("--time", a->time,
+                                      "planning budget with --clock (default 1 s), else the guard of the "
+                                      "work counts (default 10 s), s");
+  sub->add_flag("--clock", a->clock,
+                "plan by the clock within --time (1 s unless given) instead of the default work counts: "
+                "the path then varies with the machine and its load");
+  sub->add_option("--work", a->work,
+                  "POLLS,EVALS: the plan's work counts (planner polls, refinement references; default "
+                  "50000,1000); --time is their guard, 10 s unless given");
   sub->add_option("--seed", a->seed, "seed of planning and actuator noise (>= 1)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
@@ -305,7 +329,10 @@ void addDemoCommand(CLI::App& app, int& exit_code) {
   addPlantOptions(sub, a->plant);
   sub->add_flag("--no-plot", a->no_plot, "skip the PNG plots and the animation");
   sub->add_flag("--no-animation", a->no_animation, "skip run.gif");
-  sub->callback([a, &exit_code] { exit_code = runDemo(*a); });
+  sub->callback([a, time, &exit_code] {
+    a->time_given = time->count() > 0;
+    exit_code = runDemo(*a);
+  });
 }
 
 }  // namespace fourws::cli

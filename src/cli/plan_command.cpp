@@ -56,11 +56,33 @@ std::vector<std::string> splitList(const std::string& text) {
   return out;
 }
 
+std::optional<planning::PlanWork> planWorkFromArgs(bool repeatable, const std::string& work) {
+  if (work.empty()) return repeatable ? std::optional<planning::PlanWork>(planning::PlanWork{}) : std::nullopt;
+  const std::vector<std::string> parts = splitList(work);
+  const auto bad = [&](const char* why) {
+    return std::invalid_argument("--work: '" + work + "': " + why + " (POLLS,EVALS, e.g. 50000,1000)");
+  };
+  if (parts.size() != 2 || work.find(",,") != std::string::npos) throw bad("two counts");
+  planning::PlanWork w;
+  const double polls = parseNumber(parts[0], "--work polls"), evals = parseNumber(parts[1], "--work evals");
+  if (!(polls >= 1.0 && polls <= 1e15 && polls == std::floor(polls))) throw bad("POLLS must be a whole number >= 1");
+  if (!(evals >= 0.0 && evals <= 1e9 && evals == std::floor(evals))) throw bad("EVALS must be a whole number >= 0");
+  w.planner_polls = static_cast<long>(polls);
+  w.refine_evaluations = static_cast<int>(evals);
+  return w;
+}
+
+double planningBudget(bool time_given, double time, bool counted) {
+  return time_given || !counted ? time : kRepeatableGuard;
+}
+
 namespace {
 
 struct PlanArgs {
   std::string map, start, goal, planner = planning::toString(planning::PlanRequest{}.planner), out, plot;
   double time = 1.0;
+  bool time_given = false, repeatable = false;
+  std::string work;  // --work POLLS,EVALS
   std::uint32_t seed = 1;
   bool json = false, quiet = false, unknown_free = false, reeds_shepp = false, no_simplify = false;
   std::string heading = planning::toString(planning::PlanRequest{}.heading);
@@ -85,7 +107,8 @@ int runPlan(const PlanArgs& a) {
   rq.start = parsePose(a.start, "--start");
   rq.goal = parsePose(a.goal, "--goal");
   rq.planner = planning::parsePlannerType(a.planner);
-  rq.time_budget = a.time;
+  rq.work = planWorkFromArgs(a.repeatable, a.work);
+  rq.time_budget = planningBudget(a.time_given, a.time, rq.work.has_value());
   rq.seed = a.seed;
   rq.clearance_weight = a.clearance_weight;
   rq.simplify = !a.no_simplify;
@@ -146,6 +169,9 @@ int runPlan(const PlanArgs& a) {
         {"corners_smoothed", r.corners_smoothed},
         {"heading_time", r.heading_time},
         {"refine_time", r.refine_time},
+        {"planner_polls", r.planner_polls},
+        {"refine_evaluations", r.refine_evaluations},
+        {"repeatable", r.repeatable},
         {"footprint", {{"length", footprint.length()}, {"width", footprint.width()}, {"margin", footprint.margin()}}},
         {"motion_inflation", planner.motionInflation()},
         {"motion", a.reeds_shepp ? "reeds_shepp" : "omnidirectional"},
@@ -153,7 +179,7 @@ int runPlan(const PlanArgs& a) {
         {"start", poseJson(rq.start)},
         {"goal", poseJson(rq.goal)},
         {"seed", a.seed},
-        {"time_budget", a.time},
+        {"time_budget", rq.time_budget},
         {"out", have_path ? nlohmann::json(a.out) : nlohmann::json(nullptr)},
     };
     if (a.reeds_shepp) j["min_turning_radius"] = rq.min_turning_radius;
@@ -191,7 +217,9 @@ void addPlanCommand(CLI::App& app, int& exit_code) {
                   "RRTConnectRestarts (RRTConnect restarted over the budget, shortest kept), RRTConnect, RRTstar, "
                   "InformedRRTstar, PRMstar, LazyPRMstar, AITstar or BITstar")
       ->capture_default_str();
-  sub->add_option("--time", a->time, "time budget (s)")->capture_default_str();
+  CLI::Option* time = sub->add_option("--time", a->time, "time budget (s)")->capture_default_str();
+  sub->add_flag("--repeatable", a->repeatable, kRepeatableHelp);
+  sub->add_option("--work", a->work, kWorkHelp);
   sub->add_option("--seed", a->seed, "OMPL seed (>= 1)")->capture_default_str();
   sub->add_option("--out", a->out, "path CSV to write (x,y,yaw)")->required();
   sub->add_flag("--json", a->json, "print a JSON summary on stdout");
@@ -219,7 +247,10 @@ void addPlanCommand(CLI::App& app, int& exit_code) {
   sub->add_option("--margin", a->fp_margin, "safety margin around the body (m; default: the robot's)");
   sub->add_option("--python", a->python, "Python with matplotlib for --plot")->capture_default_str();
   sub->add_option("--plot-script", a->plot_script, "plotting script for --plot")->capture_default_str();
-  sub->callback([a, &exit_code] { exit_code = runPlan(*a); });
+  sub->callback([a, time, &exit_code] {
+    a->time_given = time->count() > 0;
+    exit_code = runPlan(*a);
+  });
 }
 
 void addPlanningCommands(CLI::App& app, CLI::App& bench, int& exit_code) {

@@ -118,7 +118,9 @@ planning::PlanResult planForRobot(const planning::PathPlanner& planner, const pl
     hq.heading = planning::HeadingMode::Fixed;
     hq.held_fallback = false;  // the planner's positions were planned above already
     hq.heading_time.reset();
-    hq.time_budget = std::min(0.1 * request.time_budget, request.time_budget - elapsed());
+    // Counted work: the held plan's grid search runs to its end, the budget left its guard.
+    hq.time_budget = request.work ? request.time_budget - elapsed()
+                                  : std::min(0.1 * request.time_budget, request.time_budget - elapsed());
     if (hq.time_budget > 0.0) {
       held = planner.plan(hq, cancel);
       held_time = held->total_time;
@@ -130,7 +132,8 @@ planning::PlanResult planForRobot(const planning::PathPlanner& planner, const pl
   if (left > 0.0) {
     RefineOptions ro;
     ro.time_limit = left;
-    ro.max_evaluations = 3000;  // on short paths the cap ends it first: the same path for a seed
+    // On short paths the cap ends it first: the same path for a seed. Counted work: its count.
+    ro.max_evaluations = request.work ? request.work->refine_evaluations : 3000;
     ro.seed = request.seed;
     ro.step = planner.motionStep();
     ro.spacing = request.interpolation_spacing;
@@ -146,15 +149,24 @@ planning::PlanResult planForRobot(const planning::PathPlanner& planner, const pl
     // docs/planning.md, ninth pass).
     const Timing kept = timing(r.path, config), other = timing(r.planner_path, config);
     const bool both = std::isfinite(kept.seconds) && other.seconds <= kBothStarts * kept.seconds;
+    const int evaluations = ro.max_evaluations;
     if (both) {
-      ro.time_limit = 0.5 * left;
-      ro.max_evaluations /= 2;
+      if (!request.work) ro.time_limit = 0.5 * left;
+      ro.max_evaluations = evaluations / 2;
     }
-    RefineResult rr = refinePath(r.path, config, planner.planningChecker(), ro);
+    RefineResult rr;
+    if (ro.max_evaluations > 0)
+      rr = refinePath(r.path, config, planner.planningChecker(), ro);
+    else
+      rr.path = r.path;  // no evaluations to spend on this start: kept as it is
+    r.refine_evaluations = rr.evaluations;
     if (both && !cancel.stop_requested()) {
       ro.time_limit = request.time_budget - elapsed();
-      RefineResult alt = ro.time_limit > 0.0 ? refinePath(r.planner_path, config, planner.planningChecker(), ro)
-                                             : RefineResult{};
+      ro.max_evaluations = evaluations - evaluations / 2;
+      RefineResult alt = ro.time_limit > 0.0 && ro.max_evaluations > 0
+                             ? refinePath(r.planner_path, config, planner.planningChecker(), ro)
+                             : RefineResult{};
+      r.refine_evaluations += alt.evaluations;
       // Judged as keepFasterHeadings judges: the sooner reference.
       if (!alt.path.empty() && timing(alt.path, config).seconds < timing(rr.path, config).seconds) {
         const bool to_search = r.heading == planning::toString(planning::HeadingMode::Free);
@@ -182,6 +194,8 @@ planning::PlanResult planForRobot(const planning::PathPlanner& planner, const pl
     }
   }
   r.total_time += held_time + r.refine_time;
+  // The held plan and the refinement also stop at the guard, checked as time since t0.
+  r.repeatable = r.repeatable && elapsed() < request.time_budget;
   if (held && !cancel.stop_requested()) {
     // Sooner and with no more re-steering stops: on the maze, held along the walls, it arrived
     // sooner with 10 stops and 34 wheel flips against the plan's 6-7 stops and 12-20 flips.
@@ -195,6 +209,9 @@ planning::PlanResult planForRobot(const planning::PathPlanner& planner, const pl
       held->heading = planning::toString(planning::HeadingMode::Auto);
       held->total_time = r.total_time;
       held->refine_time = r.refine_time;
+      held->planner_polls = r.planner_polls;  // the work of the whole call
+      held->refine_evaluations = r.refine_evaluations;
+      held->repeatable = r.repeatable;
       r = std::move(*held);
     }
   }

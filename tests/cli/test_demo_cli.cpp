@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "fourws/planning/path_planner.hpp"
 
 namespace fs = std::filesystem;
 
@@ -53,6 +54,10 @@ TEST(DemoCommand, WritesTheReportOfTheMujocoRun) {
   EXPECT_LT(m["max_cross_track"].get<double>(), 0.03);
   EXPECT_GT(m["friction_utilization_max"].get<double>(), 0.0);
   EXPECT_GT(j["plan"]["length"].get<double>(), j["plan"]["lower_bound"].get<double>() - 1e-9);
+  // Planned by the default work counts, within their guard: a path anyone can plan again.
+  EXPECT_TRUE(j["plan"]["repeatable"].get<bool>());
+  EXPECT_GT(j["plan"]["planner_polls"].get<long>(), fourws::planning::PlanWork{}.planner_polls);
+  EXPECT_LE(j["plan"]["planner_polls"].get<long>(), fourws::planning::PlanWork{}.planner_polls + 3);
   std::ifstream md(out / "report.md");
   const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("![animation"), std::string::npos);
@@ -64,6 +69,10 @@ TEST(DemoCommand, BadInputIsAUsageError) {
   EXPECT_THROW(runDemo({"--scenario", "nowhere", "--out", "x"}), std::invalid_argument);
   EXPECT_THROW(runDemo({"--plant", "gazebo"}), CLI::ValidationError);
   EXPECT_THROW(runDemo({"--sensors", "perfect"}), CLI::ValidationError);
+  EXPECT_THROW(runDemo({"--work", "5,x", "--out", "x"}), std::invalid_argument);
+  EXPECT_THROW(runDemo({"--work", "0,10", "--out", "x"}), std::invalid_argument);
+  EXPECT_THROW(runDemo({"--work", "5", "--out", "x"}), std::invalid_argument);
+  EXPECT_THROW(runDemo({"--clock", "--work", "5,5", "--out", "x"}), std::invalid_argument);
 }
 
 }  // namespace

@@ -1,7 +1,10 @@
 // Planning on the project's maps: every planner by name, independent re-validation of the
 // output, the inscribed-disk lower bound, determinism, Reeds-Shepp versus crabbing.
+#include <atomic>
 #include <cmath>
 #include <filesystem>
+#include <thread>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -17,6 +20,14 @@ using test::pathIsFree;
 using test::projectMap;
 
 class EveryPlanner : public ::testing::TestWithParam<PlannerType> {};
+
+// The warehouse demo problem: from one aisle to the next, turned round (goal yaw pi).
+PlanRequest warehouseProblem() {
+  PlanRequest rq;
+  rq.start = {4.0, 3.35, 0.0};
+  rq.goal = {20.0, 10.95, kPi};
+  return rq;
+}
 
 // Start and goal headings differ by 2.5 rad: OMPL 1.5.2's BIT* failed such SE(2) goals with
 // direct informed sampling (see ompl_setup.cpp); every planner must solve it.
@@ -112,9 +123,7 @@ TEST(PathPlanner, RRTConnectPathsAreFreeOnEveryScenario) {
 TEST(PathPlanner, GoalAndStartAtYawPiArePlanned) {
   const maps::OccupancyGrid grid = projectMap("warehouse");
   const PathPlanner planner(grid, maps::Footprint::paperRobot());
-  PlanRequest rq;
-  rq.start = {4.0, 3.35, 0.0};
-  rq.goal = {20.0, 10.95, kPi};
+  PlanRequest rq = warehouseProblem();
   const PlanResult a = planner.plan(rq);
   ASSERT_TRUE(a.solved()) << a.message;
   EXPECT_TRUE(pathIsFree(planner.checker(), a, rq.start, rq.goal, rq.interpolation_spacing));
@@ -145,6 +154,61 @@ TEST(PathPlanner, SameSeedSamePath) {
   bool differs = a.path.size() != c.path.size();
   for (std::size_t i = 0; !differs && i < a.path.size(); ++i) differs = a.path[i].x != c.path[i].x;
   EXPECT_TRUE(differs) << "seed has no effect";
+}
+
+// With counted work the default planner (RRTConnect restarted, otherwise stopped by the clock)
+// gives the same path for a seed however busy the machine is; the budget is only the guard,
+// and a result the guard cut is not called repeatable.
+TEST(PathPlanner, CountedWorkIsRepeatableAndTheGuardSaysWhenItCut) {
+  const maps::OccupancyGrid grid = projectMap("warehouse");
+  const PathPlanner planner(grid, maps::Footprint::paperRobot());
+  PlanRequest rq = warehouseProblem();
+  rq.time_budget = 30.0;
+  rq.work = PlanWork{20000, 0};
+  const PlanResult a = planner.plan(rq);
+  PlanResult b;
+  {
+    // Two busy threads while the second plan runs: the clock has no say in it.
+    std::atomic<bool> stop{false};
+    std::vector<std::thread> busy;
+    for (int k = 0; k < 2; ++k)
+      busy.emplace_back([&stop] {
+        volatile double x = 0.0;
+        while (!stop.load()) x = x + 1.0;
+      });
+    b = planner.plan(rq);
+    stop = true;
+    for (std::thread& t : busy) t.join();
+  }
+  ASSERT_TRUE(a.solved() && b.solved()) << a.message;
+  EXPECT_TRUE(a.repeatable && b.repeatable);
+  // The polls that said stop count too (the planner and its caller may each ask once).
+  EXPECT_GE(a.planner_polls, rq.work->planner_polls + 1);
+  EXPECT_LE(a.planner_polls, rq.work->planner_polls + 3);
+  EXPECT_EQ(a.planner_polls, b.planner_polls);
+  ASSERT_EQ(a.path.size(), b.path.size());
+  for (std::size_t i = 0; i < a.path.size(); ++i) {
+    EXPECT_EQ(a.path[i].x, b.path[i].x) << i;
+    EXPECT_EQ(a.path[i].y, b.path[i].y) << i;
+    EXPECT_EQ(a.path[i].yaw, b.path[i].yaw) << i;
+  }
+  // More work than the guard lets it do: a path, but not a repeatable one.
+  rq.work = PlanWork{1'000'000'000'000L, 0};
+  rq.time_budget = 0.3;
+  const PlanResult cut = planner.plan(rq);
+  EXPECT_TRUE(cut.solved()) << cut.message;
+  EXPECT_FALSE(cut.repeatable);
+  EXPECT_LT(cut.planner_polls, rq.work->planner_polls);
+  // Too little work for a path: no path, and the message names the count.
+  rq.work = PlanWork{1, 0};
+  rq.time_budget = 5.0;
+  const PlanResult none = planner.plan(rq);
+  EXPECT_EQ(none.status, PlanStatus::NoPath);
+  EXPECT_NE(none.message.find("work.planner_polls"), std::string::npos) << none.message;
+  // Without counted work nothing is called repeatable.
+  rq.work.reset();
+  rq.time_budget = 0.5;
+  EXPECT_FALSE(planner.plan(rq).repeatable);
 }
 
 TEST(PathPlanner, DoorwayNeedsCrabbing) {

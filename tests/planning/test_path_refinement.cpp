@@ -18,6 +18,15 @@ using planning::test::audit;
 using planning::test::expectWithinLimits;
 using planning::test::posesFreeBruteForce;
 
+// The warehouse demo problem: from one aisle to the next, turned round.
+planning::PlanRequest warehouseRequest(double time_budget) {
+  planning::PlanRequest rq;
+  rq.start = {4.0, 3.35, 0.0};
+  rq.goal = {20.0, 10.95, kPi};
+  rq.time_budget = time_budget;
+  return rq;
+}
+
 // The warehouse demo problem with the planner's own headings (seeded, first solution).
 std::vector<Pose2> warehousePlan(const planning::PathPlanner& planner) {
   planning::PlanRequest rq;
@@ -267,10 +276,7 @@ TEST(PathRefinement, PlanForRobotRefinesOnlyAuto) {
   const maps::OccupancyGrid grid = planning::test::projectMap("warehouse");
   const maps::Footprint fp = maps::Footprint::paperRobot();
   const planning::PathPlanner planner(grid, fp);
-  planning::PlanRequest rq;
-  rq.start = {4.0, 3.35, 0.0};
-  rq.goal = {20.0, 10.95, kPi};
-  rq.time_budget = 1.0;
+  planning::PlanRequest rq = warehouseRequest(1.0);
   const tracking::TrackerConfig cfg;
   const planning::PlanResult a = planForRobot(planner, rq, cfg);
   ASSERT_TRUE(a.solved()) << a.message;
@@ -290,11 +296,8 @@ TEST(PathRefinement, PlanForRobotRefinesOnlyAuto) {
 TEST(PathRefinement, PlanForRobotPlansHeadingsForItsTrackerConfig) {
   const maps::OccupancyGrid grid = planning::test::projectMap("warehouse");
   const planning::PathPlanner planner(grid, maps::Footprint::paperRobot());
-  planning::PlanRequest rq;
-  rq.start = {4.0, 3.35, 0.0};
-  rq.goal = {20.0, 10.95, kPi};
+  planning::PlanRequest rq = warehouseRequest(10.0);
   rq.planner = planning::PlannerType::RRTConnect;  // stopped by its solution, not by time
-  rq.time_budget = 10.0;
   rq.seed = 8;  // a plan where each rule alone changes the search's profile
   const auto sameHeadings = [](const planning::PlanResult& a, const planning::PlanResult& b) {
     if (a.path.size() != b.path.size()) return false;
@@ -326,6 +329,36 @@ TEST(PathRefinement, PlanForRobotPlansHeadingsForItsTrackerConfig) {
   EXPECT_TRUE(sameHeadings(viaConfig, direct));
   const planning::PlanResult viaDefaults = planForRobot(planner, rq, tracking::TrackerConfig{}, {}, 0.0);
   EXPECT_FALSE(sameHeadings(viaConfig, viaDefaults)) << "the config's rules made no difference";
+}
+
+// planForRobot with counted work: the planner, the held plan and the refinement stop by their
+// counts, so the default pipeline gives the same path twice, and says so; no refinement
+// evaluations without a count for them.
+TEST(PathRefinement, PlanForRobotWithCountedWorkIsRepeatable) {
+  const maps::OccupancyGrid grid = planning::test::projectMap("warehouse");
+  const maps::Footprint fp = maps::Footprint::paperRobot();
+  const planning::PathPlanner planner(grid, fp);
+  planning::PlanRequest rq = warehouseRequest(60.0);
+  rq.work = planning::PlanWork{20000, 200};
+  const tracking::TrackerConfig cfg;
+  const planning::PlanResult a = planForRobot(planner, rq, cfg), b = planForRobot(planner, rq, cfg);
+  ASSERT_TRUE(a.solved() && b.solved()) << a.message;
+  EXPECT_TRUE(a.repeatable && b.repeatable);
+  EXPECT_GE(a.refine_evaluations, 200);
+  EXPECT_EQ(a.refine_evaluations, b.refine_evaluations);
+  EXPECT_EQ(a.message, b.message);
+  ASSERT_EQ(a.path.size(), b.path.size());
+  for (std::size_t i = 0; i < a.path.size(); ++i) {
+    EXPECT_EQ(a.path[i].x, b.path[i].x) << i;
+    EXPECT_EQ(a.path[i].yaw, b.path[i].yaw) << i;
+  }
+  EXPECT_TRUE(posesFreeBruteForce(grid, fp, a.path));
+  expectWithinLimits(audit(tracking::ReferenceTrajectory::fromPath(a.path, cfg), cfg), "counted");
+  rq.work->refine_evaluations = 0;
+  const planning::PlanResult unrefined = planForRobot(planner, rq, cfg);
+  ASSERT_TRUE(unrefined.solved()) << unrefined.message;
+  EXPECT_EQ(unrefined.refine_evaluations, 0);
+  EXPECT_TRUE(unrefined.repeatable);
 }
 
 // planForRobot (heading auto) also makes heading fixed's plan, the body held at the start's

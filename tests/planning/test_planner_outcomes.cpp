@@ -118,6 +118,11 @@ TEST(PlannerOutcomes, MalformedRequestsThrowNamingTheField) {
     r.resteer_angle = bad;
     EXPECT_NE(msg(r).find("resteer_angle"), std::string::npos) << bad;
   }
+  r = base;
+  r.work = PlanWork{0, 10};
+  EXPECT_NE(msg(r).find("work.planner_polls"), std::string::npos);
+  r.work = PlanWork{10, -1};
+  EXPECT_NE(msg(r).find("work.refine_evaluations"), std::string::npos);
 }
 
 TEST(PlannerOutcomes, OmplPrintsNothing) {

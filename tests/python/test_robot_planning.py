@@ -60,6 +60,27 @@ def test_plan_equals_the_cli(tmp_path, source_dir):
     np.testing.assert_allclose(r.path, expected, rtol=0, atol=1e-9)
 
 
+def test_counted_work_plans_the_cli_repeatable_path(tmp_path, source_dir):
+    # The default planner (otherwise stopped by the clock) with counted work: the same path
+    # as `fourws plan --repeatable`, twice, and the result says so.
+    mp = source_dir / "maps" / "doorway.yaml"
+    out = tmp_path / "path.csv"
+    cli = run_cli("plan", "--map", str(mp), "--start", "2,1.5,0", "--goal", "12,8,0",
+                  "--repeatable", "--out", str(out), "--quiet")
+    assert cli.returncode == 0, cli.stderr
+    expected = np.loadtxt(out, delimiter=",", skiprows=1)
+    a = fourws.plan(mp, (2, 1.5, 0), (12, 8, 0), work=True)
+    b = fourws.plan(mp, (2, 1.5, 0), (12, 8, 0), work=(50000, 1000))
+    assert a.ok and a.repeatable and b.repeatable
+    assert a.planner_polls > 50000 and a.refine_evaluations >= 1000
+    np.testing.assert_array_equal(a.path, b.path)
+    np.testing.assert_allclose(a.path, expected, rtol=0, atol=1e-9)
+    assert not fourws.plan(mp, (2, 1.5, 0), (3, 2.5, 0.5), time=0.3).repeatable
+    for bad in [(0, 10), (10, -1), (1.5, 10), (10,), "many"]:
+        with pytest.raises(ValueError, match=r"work = "):
+            fourws.plan(mp, (2, 1.5, 0), (3, 1.5, 0), work=bad)
+
+
 def test_plan_outcomes_are_values(source_dir):
     mp = source_dir / "maps" / "doorway.yaml"
     wall = fourws.plan(mp, (0.0, 0.0, 0.0), (3.0, 1.5, 0.0))  # the start is in the border wall

@@ -20,6 +20,19 @@ enum class MotionModel {
   ReedsShepp,       ///< Ackermann-only: Reeds-Shepp curves of min_turning_radius
 };
 
+/// Work counts that replace the clock (PlanRequest::work). The defaults are about what the
+/// default 1 s budget buys on the warehouse demo's problem on a busy 2-core machine (about 60 %
+/// of what it buys on a quiet one; docs/planning.md, "Repeatable planning").
+struct PlanWork {
+  /// >= 1: the planner (and the shortcutting inside RRTConnectRestarts) stops after this many
+  /// polls of its termination condition; a first-solution planner stops at its solution sooner.
+  long planner_polls = 50000;
+  /// >= 0: fourws::planForRobot's refinement search builds at most this many timed references
+  /// (split between its two starts when it refines both; the passes after the search add at
+  /// most 42 per stop and per run near the range's ends); 0: no refinement.
+  int refine_evaluations = 1000;
+};
+
 struct PlanRequest {
   Pose2 start;
   Pose2 goal;
@@ -77,6 +90,12 @@ struct PlanRequest {
   /// > 0; +inf: no junction cost). fourws::planForRobot sets both from its TrackerConfig.
   double flip_hysteresis = degToRad(3.0);
   double resteer_angle = degToRad(30.0);
+  /// Unset (default): every stage stops by the clock within time_budget, so the result varies
+  /// with the machine and its load for all but first-solution planners. Set: repeatable
+  /// planning: the planner stops by work.planner_polls, the shortcutting and the heading stage
+  /// run to their own ends, planForRobot's refinement stops by work.refine_evaluations, and
+  /// time_budget is only the guard (PlanResult::repeatable false when it ended a stage).
+  std::optional<PlanWork> work;
 };
 
 /// Plans collision-free paths for a footprint on one map.
