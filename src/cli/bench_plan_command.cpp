@@ -40,7 +40,8 @@ struct BenchPlanArgs {
   std::string logs = "planning-bench-logs";
   std::string robot;
   std::string heading = planning::toString(planning::PlanRequest{}.heading);
-  bool motion_only = false;
+  bool motion_only = false, repeatable = false, time_given = false;
+  std::string work;  // --work POLLS,EVALS
   double refine_share = 0.5;
 };
 
@@ -51,6 +52,7 @@ struct MotionRow {
   std::string status, heading;
   double length = NAN, lower_bound = NAN, plan_time = NAN, arrive = NAN, ideal = NAN;
   long stops = 0, flips = 0;
+  bool repeatable = false;
 };
 
 // The default planner with --heading on every chosen scenario: length over the lower bound,
@@ -69,7 +71,8 @@ std::vector<MotionRow> runMotion(const std::vector<maps::Scenario>& chosen, cons
       planning::PlanRequest rq;
       rq.start = sc.start;
       rq.goal = sc.goal;
-      rq.time_budget = a.time;
+      rq.work = planWorkFromArgs(a.repeatable, a.work);
+      rq.time_budget = planningBudget(a.time_given, a.time, rq.work.has_value());
       rq.seed = a.seed + k;
       rq.heading = mode;
       rq.geometry = robot.geometry;
@@ -81,6 +84,7 @@ std::vector<MotionRow> runMotion(const std::vector<maps::Scenario>& chosen, cons
       row.status = planning::toString(r.status);
       row.heading = r.heading;
       row.plan_time = r.total_time;
+      row.repeatable = r.repeatable;
       row.lower_bound = lb.connected ? lb.length : NAN;
       row.ideal = row.lower_bound / robot.limits.v_max;
       if (r.solved()) {
@@ -161,7 +165,7 @@ int runBenchPlan(const BenchPlanArgs& a) {
                        {"length", num(m.length)}, {"lower_bound", num(m.lower_bound)},
                        {"ratio", num(m.length / m.lower_bound)}, {"plan_time", num(m.plan_time)},
                        {"resteer_stops", m.stops}, {"flips", m.flips}, {"time_to_arrive", num(m.arrive)},
-                       {"arrive_ratio", num(m.arrive / m.ideal)}});
+                       {"arrive_ratio", num(m.arrive / m.ideal)}, {"repeatable", m.repeatable}});
     }
     nlohmann::json logs = nlohmann::json::array();
     for (const auto& l : rep.log_files) logs.push_back(l.string());
@@ -203,7 +207,11 @@ int runBenchPlan(const BenchPlanArgs& a) {
               << std::setw(10) << fix(r.length_median, 2) << std::setw(9) << fix(r.lower_bound, 2) << std::setw(8)
               << fix(r.ratio(), 3) << (r.invalid_simplified ? "  (invalid simplified paths!)" : "") << "\n";
   }
+  const std::optional<planning::PlanWork> work = planWorkFromArgs(a.repeatable, a.work);
   std::cout << "default plan timed into the reference (--heading " << a.heading
+            << (work ? "; planned by work counts " + std::to_string(work->planner_polls) + "," +
+                           std::to_string(work->refine_evaluations)
+                     : std::string())
             << "; stops: re-steering stops, flips among them; arrive: the reference's duration, ratio to lower bound / v_max):\n"
             << std::left << std::setw(18) << "scenario" << std::right << std::setw(6) << "seed" << std::setw(9) << "heading"
             << std::setw(9) << "length" << std::setw(8) << "ratio" << std::setw(7) << "stops" << std::setw(7) << "flips"
@@ -213,7 +221,7 @@ int runBenchPlan(const BenchPlanArgs& a) {
               << (m.heading.empty() ? m.status : m.heading) << std::setw(9) << fix(m.length, 2) << std::setw(8)
               << fix(m.length / m.lower_bound, 3) << std::setw(7) << m.stops << std::setw(7) << m.flips << std::setw(9)
               << fix(m.arrive, 1) << std::setw(8) << fix(m.arrive / m.ideal, 3) << std::setw(9) << ms(m.plan_time)
-              << "\n";
+              << (m.repeatable ? "  repeatable" : "") << "\n";
   }
   if (a.motion_only) return kExitOk;
   std::cout << "best planner per scenario (length / lower bound):\n";
@@ -232,7 +240,11 @@ void addBenchPlanCommand(CLI::App& bench, int& exit_code) {
   sub->add_flag("--json", a->json, "one JSON document on stdout");
   sub->add_option("--robot", a->robot, kRobotHelp);
   sub->add_option("--runs", a->runs, "runs per planner and scenario")->capture_default_str();
-  sub->add_option("--time", a->time, "time budget per run (s)")->capture_default_str();
+  CLI::Option* time = sub->add_option("--time", a->time, "time budget per run (s)")->capture_default_str();
+  sub->add_flag("--repeatable", a->repeatable,
+                "the default plans (not the OMPL benchmark) by work counts instead of the clock: the same rows on "
+                "any machine; --time becomes their guard, 10 s unless given");
+  sub->add_option("--work", a->work, kWorkHelp);
   sub->add_option("--seed", a->seed, "OMPL seed (>= 1)")->capture_default_str();
   sub->add_option("--planners", a->planners, "comma-separated planner names (default: all seven)");
   sub->add_option("--scenarios", a->scenarios, "comma-separated scenario or map names (default: all)");
@@ -246,7 +258,10 @@ void addBenchPlanCommand(CLI::App& bench, int& exit_code) {
       ->capture_default_str()
       ->check(CLI::Range(0.0, 0.9));
   sub->add_flag("--motion-only", a->motion_only, "only the default plans timed into references (no OMPL benchmark)");
-  sub->callback([a, &exit_code] { exit_code = runBenchPlan(*a); });
+  sub->callback([a, time, &exit_code] {
+    a->time_given = time->count() > 0;
+    exit_code = runBenchPlan(*a);
+  });
 }
 
 }  // namespace fourws::cli

@@ -33,6 +33,8 @@ if(TARGET fourws)
   # --repeatable: the same CSV twice, and the JSON says so; a malformed --work exits 2.
   add_test(NAME plan_cli.repeatable COMMAND sh -c "for k in 1 2; do \"$0\" plan --map \"$1\" --start 1.5,1.5,0 --goal 18,13,90deg --repeatable --out \"$2.$k\" --json | grep -q '\"repeatable\": true' || exit 1; done; cmp \"$2.1\" \"$2.2\"" $<TARGET_FILE:fourws> ${PROJECT_SOURCE_DIR}/maps/open_field.yaml ${CMAKE_CURRENT_BINARY_DIR}/plan_cli_repeatable.csv)
   add_test(NAME plan_cli.bad_work COMMAND sh -c "\"$0\" plan --map \"$1\" --start 1.5,1.5,0 --goal 5,5,0 --work 10 --out /dev/null; test $? -eq 2" $<TARGET_FILE:fourws> ${PROJECT_SOURCE_DIR}/maps/open_field.yaml)
+  # bench plan's default-plan rows by work counts: every row says it is repeatable.
+  add_test(NAME bench_plan_cli.repeatable COMMAND sh -c "\"$0\" bench plan --motion-only --repeatable --runs 2 --scenarios doorway_crab > \"$1\" && test $(grep -c '  repeatable$' \"$1\") -eq 2" $<TARGET_FILE:fourws> ${CMAKE_CURRENT_BINARY_DIR}/bench_plan_repeatable.txt)
   add_test(NAME plan_cli.ok COMMAND sh -c "\"$0\" plan --map \"$1\" --start 1.5,1.5,0 --goal 18,13,90deg --out \"$2\" --json > /dev/null && head -1 \"$2\" | grep -qx 'x,y,yaw'" $<TARGET_FILE:fourws> ${PROJECT_SOURCE_DIR}/maps/open_field.yaml ${CMAKE_CURRENT_BINARY_DIR}/plan_cli_ok.csv)
 endif()
 
