@@ -205,6 +205,11 @@ TEST(PathPlanner, CountedWorkIsRepeatableAndTheGuardSaysWhenItCut) {
   const PlanResult none = planner.plan(rq);
   EXPECT_EQ(none.status, PlanStatus::NoPath);
   EXPECT_NE(none.message.find("work.planner_polls"), std::string::npos) << none.message;
+  // PRM* grows its roadmap in a thread of its own: counted, but not repeatable.
+  rq.planner = PlannerType::PRMstar;
+  rq.work = PlanWork{5000, 0};
+  EXPECT_FALSE(planner.plan(rq).repeatable);
+  rq.planner = PlannerType::RRTConnectRestarts;
   // Without counted work nothing is called repeatable.
   rq.work.reset();
   rq.time_budget = 0.5;

@@ -60,6 +60,7 @@ struct PlanResult {
   int refine_evaluations = 0;
   /// PlanRequest::work was set and every stage stopped by its count before time_budget (the
   /// guard) ended: the result depends only on the request and its seed, not on the machine.
+  /// Never for PRMstar, whose roadmap thread makes its polls interleave differently each run.
   bool repeatable = false;
 
   bool solved() const { return status == PlanStatus::Exact; }
