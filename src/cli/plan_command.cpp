@@ -191,7 +191,8 @@ int runPlan(const PlanArgs& a) {
                 << " m, " << r.path.size() << " poses, min clearance " << r.min_clearance << " m, heading "
                 << r.heading << (r.corners_smoothed ? " (corners rounded)" : "") << "\n"
                 << "  first solution " << r.first_solution_time << " s, solve " << r.solve_time << " s, total "
-                << r.total_time << " s\n  wrote " << a.out << "\n";
+                << r.total_time << " s" << (r.repeatable ? " (repeatable)" : rq.work ? " (the guard ended it)" : "")
+                << "\n  wrote " << a.out << "\n";
     }
   }
   if (r.status == planning::PlanStatus::InvalidStart || r.status == planning::PlanStatus::InvalidGoal) {
