@@ -214,10 +214,9 @@ PlanResult PathPlanner::plan(const PlanRequest& original, std::stop_token cancel
     result.status = st;
     result.message = std::move(msg);
     result.total_time = secondsSince(t_start);
-    // Every stage checks the guard as time since t_start >= time_budget: none tripped it
-    // when the call ended before that.
-    // PRM* grows its roadmap in a second thread while the first looks for a solution: its
-    // polls interleave as the threads run, so its counts do not repeat.
+    // Every stage checks the guard as time since t_start >= time_budget: none tripped it when
+    // the call ended before that. PRM* grows its roadmap in a second thread while the first
+    // looks for a solution: its polls interleave as the threads run, so its counts do not repeat.
     result.repeatable = request.work.has_value() && result.total_time < request.time_budget &&
                         request.planner != PlannerType::PRMstar;
     return result;

@@ -54,8 +54,8 @@ struct PlanResult {
   double refine_time = 0.0;
   /// The work done, whatever stopped it: polls of the planner's termination condition (about
   /// one sample and extension each, the shortcutting's chunks included, and the one to three
-  /// polls that said stop) and timed references the refinement built. A clock-limited run's figures, passed as PlanRequest::work, repeat
-  /// about as much work on any machine.
+  /// polls that said stop) and timed references the refinement built. A clock-limited run's
+  /// figures, passed as PlanRequest::work, repeat about as much work on any machine.
   long planner_polls = 0;
   int refine_evaluations = 0;
   /// PlanRequest::work was set and every stage stopped by its count before time_budget (the
