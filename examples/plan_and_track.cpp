@@ -18,9 +18,11 @@ int main(int argc, char** argv) {
     fourws::PlanAndTrackRequest rq;
     rq.plan.start = {4.0, 3.35, 0.0};  // in the first aisle
     rq.plan.goal = {20.0, 10.95, fourws::kPi};  // in another aisle, turned round
+    rq.plan.work = fourws::planning::PlanWork{};  // repeatable: counted work, not the clock,
+    rq.plan.time_budget = 10.0;                   // which is then only the guard
     const fourws::PlanAndTrackResult r = pt.planAndSimulate(rq);  // plan (OMPL), time, track
-    std::printf("plan: %s, %.2f m; run: %s\n", fourws::planning::toString(r.plan.status),
-                r.plan.length, fourws::toString(r.status));
+    std::printf("plan: %s, %.2f m%s; run: %s\n", fourws::planning::toString(r.plan.status),
+                r.plan.length, r.plan.repeatable ? " (repeatable)" : "", fourws::toString(r.status));
     if (r.reference) {
       const auto& m = r.run.metrics;
       std::printf("tracked in %.2f s (bound %.2f s), cross-track RMS %.1f mm, max %.1f mm, "
