@@ -319,9 +319,11 @@ void addDemoCommand(CLI::App& app, int& exit_code) {
   sub->add_flag("--clock", a->clock,
                 "plan by the clock within --time (1 s unless given) instead of the default work counts: "
                 "the path then varies with the machine and its load");
+  const planning::PlanWork work;
   sub->add_option("--work", a->work,
-                  "POLLS,EVALS: the plan's work counts (planner polls, refinement references; default "
-                  "50000,1000); --time is their guard, 10 s unless given");
+                  "POLLS,EVALS: the plan's work counts (planner polls, refinement references; default " +
+                      std::to_string(work.planner_polls) + "," + std::to_string(work.refine_evaluations) +
+                      "); --time is their guard, 10 s unless given");
   sub->add_option("--seed", a->seed, "seed of planning and actuator noise (>= 1)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
