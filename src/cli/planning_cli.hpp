@@ -19,10 +19,10 @@ std::optional<planning::PlanWork> planWorkFromArgs(bool repeatable, const std::s
 inline constexpr double kRepeatableGuard = 10.0;
 double planningBudget(bool time_given, double time, bool counted);
 
-/// Help texts of the two flags (`fourws plan`, `fourws demo`).
+/// Help texts of the two flags (`fourws plan`, `fourws bench plan`; the demo words its own).
 inline constexpr const char* kRepeatableHelp =
-    "plan by work counts instead of the clock (the same path for a seed on any machine); --time "
-    "becomes the guard, 10 s unless given";
+    "plan by work counts instead of the clock (the same path for a seed however fast or busy the "
+    "machine); --time becomes the guard, 10 s unless given";
 inline constexpr const char* kWorkHelp =
     "POLLS,EVALS: the counts of --repeatable (planner polls, refinement references; implies it)";
 
