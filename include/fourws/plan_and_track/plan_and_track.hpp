@@ -105,7 +105,8 @@ void keepFasterHeadings(planning::PlanResult& plan, const tracking::TrackerConfi
 /// reference kept, when the other arrives within 1.25 times the kept one's time; the message
 /// then says so when the other won) against the timed reference for `config` until the
 /// budget ends (or 3000 timed references: then the same path for a seed
-/// and a deterministic planner), every change re-checked with planner.planningChecker();
+/// and a deterministic planner; with PlanRequest::work, by its refine_evaluations, and the
+/// held plan below without its tenth of the budget), every change re-checked with planner.planningChecker();
 /// PlanResult::refine_time says how long. Before the refinement it also plans with heading
 /// Fixed (held_fallback false, at most a tenth of the budget: the body held at the start's
 /// heading), and that plan

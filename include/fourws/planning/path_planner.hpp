@@ -118,11 +118,14 @@ struct PlanRequest {
 /// OMPL's seed and log are process-wide: plan() holds one process-wide mutex while it seeds
 /// (ompl::RNG::setSeed(seed) before creating the planner; OMPL 1.5.2 logs a complaint when
 /// reseeding, which is routed away, and does reseed), so equal seeds give equal results for
-/// planners stopped by solution (RRTConnect; anytime planners still depend on timing).
+/// planners stopped by solution (RRTConnect; anytime planners depend on timing unless
+/// PlanRequest::work counts their work instead).
 /// OMPL's log output is discarded. The planner stops 10 % of the budget (clamped to
 /// [0.01 s, 0.5 s]) before its end; anytime runs are then shortcut in small chunks until the
 /// budget ends (plan() keeps to it), first-solution runs (RRTConnect, stop_at_first_solution)
-/// get one full PathSimplifier pass at least, which can take longer on long raw paths.
+/// get one full PathSimplifier pass at least, which can take longer on long raw paths. With
+/// PlanRequest::work the planner stops by its polls and every later stage runs to its end,
+/// the budget only their guard (PlanResult::repeatable).
 /// @code
 ///   fourws::planning::PathPlanner planner(grid, fourws::maps::Footprint::paperRobot());
 ///   fourws::planning::PlanRequest rq;
